@@ -1,0 +1,48 @@
+"""``type: custom``: effectors listed explicitly, each translated by ``s * direction``."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..scene import Body, CageFamily, centred_object
+
+keys = ("effectors", "contact_separation")
+required = ("effectors",)
+
+
+@dataclass(frozen=True)
+class CustomFamily(CageFamily):
+    """Effectors at their ``s = 0`` poses, moved along their directions."""
+
+    bodies: tuple = ()
+
+    def effectors_at(self, separation: float) -> tuple:
+        effectors = []
+        for spec in self.bodies:
+            pose = spec.pose.copy()
+            pose[:3, 3] += separation * spec.direction
+            effectors.append(Body(name=spec.name, shape=spec.shape, pose=pose))
+        return tuple(effectors)
+
+
+def build(problems, path, raw, obj, object_pose, environment):
+    from ..config import parse_body
+
+    raw_effectors = raw.get("effectors")
+    if not isinstance(raw_effectors, list) or not raw_effectors:
+        problems.add(f"{path}.effectors", f"must be a non-empty list of bodies, got {raw_effectors!r}")
+        return None
+    bodies = [parse_body(problems, f"{path}.effectors[{i}]", b, i, moving=True) for i, b in enumerate(raw_effectors)]
+    contact = raw.get("contact_separation")
+    if contact is not None:
+        contact = problems.number(f"{path}.contact_separation", contact, nonnegative=True)
+    if any(b is None for b in bodies):
+        return None
+    return CustomFamily(
+        object=centred_object(obj.name, obj.shape, object_pose),
+        environment=tuple(Body(b.name, b.shape, b.pose) for b in environment),
+        contact_separation=contact,
+        bodies=tuple(bodies),
+    )

@@ -1,0 +1,619 @@
+"""Configuration: YAML -> typed, validated dataclasses.
+
+Every problem is collected with its key path (``cages[2].separation.step``),
+the bad value and what was expected; :func:`load_config` raises one
+:class:`~cageplan.errors.ConfigError` listing all of them.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import ConfigError, GeometryError
+from .geometry.shapes import PRIMITIVE_PARAMS, Shape
+from .geometry.transforms import pose_matrix, quat_to_matrix, rpy_to_matrix
+from .planners import DEFAULT_PORTFOLIO, check_planner_name
+
+UNITS = ("m", "mm")
+SEARCH_METHODS = ("sweep", "bisect")
+COLLISION_MODES = ("mesh", "convex")
+
+
+# --------------------------------------------------------------------------
+# Records
+# --------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PlannerSettings:
+    """Planning budget of one cage.
+
+    Attributes
+    ----------
+    names : tuple of str
+        Planners, cycled over trials (trial ``i`` uses ``names[i % len]``).
+    time_limit : float
+        Seconds of planning per query (certification retries included).
+    trials : int
+        Seeded queries per separation.
+    seed : int
+        Base seed (>= 1); trial ``i`` uses ``seed + i``.
+    resolution : float or None
+        Largest displacement of any object point between two validity
+        checks, in config units; ``None`` picks a fraction of the thinnest feature.
+    """
+
+    names: tuple = DEFAULT_PORTFOLIO
+    time_limit: float = 1.0
+    trials: int = 3
+    seed: int = 1
+    resolution: float | None = None
+
+
+@dataclass(frozen=True)
+class ToleranceSettings:
+    """Absolute tolerances in config units; ``None`` means relative to the object size."""
+
+    contact: float | None = None
+    margin: float | None = None
+    clearance_floor: float | None = None
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    """A named object: its shape in its own frame.
+
+    Attributes
+    ----------
+    name : str
+    shape : Shape
+    collision : str
+        ``"mesh"`` or ``"convex"``.
+    notes : tuple of str
+        Mesh-check warnings and decomposition error, for reports.
+    """
+
+    name: str
+    shape: Shape
+    collision: str = "mesh"
+    notes: tuple = ()
+
+
+@dataclass(frozen=True)
+class BodySpec:
+    """A static body or an effector.
+
+    Attributes
+    ----------
+    name : str
+    shape : Shape
+    pose : (4, 4) float
+        Pose at separation 0.
+    direction : (3,) float or None
+        Effectors move by ``s * direction``; ``None`` for static bodies.
+    """
+
+    name: str
+    shape: Shape
+    pose: np.ndarray
+    direction: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class SeparationSpec:
+    """Separations to evaluate.
+
+    Attributes
+    ----------
+    values : tuple of float
+        Sorted separations for ``sweep`` (and the bracket for ``bisect``).
+    tolerance : float
+        Bisection stops when the bracket is at most this wide.
+    """
+
+    values: tuple
+    tolerance: float
+
+    @property
+    def low(self) -> float:
+        return self.values[0]
+
+    @property
+    def high(self) -> float:
+        return self.values[-1]
+
+
+@dataclass(frozen=True)
+class CageSpec:
+    """One cage family: a builder plus what to search.
+
+    Attributes
+    ----------
+    name, type, object : str
+    family : object
+        The cage builder's family; ``family.scene(s)`` gives a Scene.
+    separation : SeparationSpec
+    search : str
+        ``"sweep"`` or ``"bisect"``.
+    planner : PlannerSettings
+    tolerances : ToleranceSettings
+    config_hash : str
+        Hash of everything that determines this cage's answers.
+    """
+
+    name: str
+    type: str
+    object: str
+    family: object
+    separation: SeparationSpec
+    search: str
+    planner: PlannerSettings
+    tolerances: ToleranceSettings
+    config_hash: str
+
+
+@dataclass(frozen=True)
+class Config:
+    """A validated configuration file."""
+
+    path: Path
+    units: str
+    objects: dict
+    cages: tuple
+    raw: dict = field(repr=False, default_factory=dict)
+
+
+# --------------------------------------------------------------------------
+# Validation helpers
+# --------------------------------------------------------------------------
+def _fmt(value) -> str:
+    if isinstance(value, str):
+        return repr(value)
+    if isinstance(value, float):
+        return f"{value:g}"
+    return json.dumps(value) if isinstance(value, (list, dict)) else str(value)
+
+
+class Problems:
+    """Collects validation problems; each names a key path."""
+
+    def __init__(self, base_dir: Path):
+        self.items: list[str] = []
+        self.base_dir = base_dir
+
+    def add(self, path: str, message: str) -> None:
+        self.items.append(f"{path}: {message}")
+
+    # -- structure ---------------------------------------------------------
+    def mapping(self, path: str, value, allowed, required=()) -> dict | None:
+        """Check that ``value`` is a mapping with only ``allowed`` keys and all ``required`` ones."""
+        if not isinstance(value, dict):
+            self.add(path, f"must be a mapping, got {_fmt(value)}")
+            return None
+        for key in value:
+            if key not in allowed:
+                close = difflib.get_close_matches(str(key), list(allowed), n=1)
+                hint = f"did you mean {close[0]!r}?" if close else f"expected one of: {', '.join(allowed)}"
+                self.add(_join(path, key), f"unknown key; {hint}")
+        for key in required:
+            if key not in value:
+                self.add(_join(path, key), "required key is missing")
+        return value
+
+    def choice(self, path: str, value, options):
+        if value in options:
+            return value
+        close = difflib.get_close_matches(str(value), list(options), n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        self.add(path, f"must be one of {', '.join(options)}, got {_fmt(value)}{hint}")
+        return None
+
+    # -- scalars -------------------------------------------------------------
+    def number(self, path: str, value, *, positive=False, nonnegative=False):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+            self.add(path, f"must be a number, got {_fmt(value)}")
+            return None
+        if positive and value <= 0:
+            self.add(path, f"must be > 0, got {_fmt(value)}")
+            return None
+        if nonnegative and value < 0:
+            self.add(path, f"must be >= 0, got {_fmt(value)}")
+            return None
+        return float(value)
+
+    def integer(self, path: str, value, *, minimum=None):
+        if isinstance(value, bool) or not isinstance(value, int):
+            self.add(path, f"must be an integer, got {_fmt(value)}")
+            return None
+        if minimum is not None and value < minimum:
+            self.add(path, f"must be >= {minimum}, got {value}")
+            return None
+        return value
+
+    def vector(self, path: str, value, length: int, *, positive=False):
+        ok = (
+            isinstance(value, (list, tuple))
+            and len(value) == length
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v) for v in value)
+        )
+        if not ok:
+            self.add(path, f"must be a list of {length} numbers, got {_fmt(value)}")
+            return None
+        if positive and any(v <= 0 for v in value):
+            self.add(path, f"every value must be > 0, got {_fmt(value)}")
+            return None
+        return np.asarray(value, dtype=np.float64)
+
+
+def _join(path: str, key) -> str:
+    if isinstance(key, int):
+        return f"{path}[{key}]"
+    return f"{path}.{key}" if path else str(key)
+
+
+# --------------------------------------------------------------------------
+# Pieces shared by every cage type
+# --------------------------------------------------------------------------
+def parse_pose(problems: Problems, path: str, raw) -> np.ndarray:
+    """``{position: [x,y,z], rpy: [r,p,y] | quaternion: [w,x,y,z]}`` -> (4, 4) float."""
+    if raw is None:
+        return np.eye(4)
+    raw = problems.mapping(path, raw, ("position", "rpy", "quaternion"))
+    if raw is None:
+        return np.eye(4)
+    position = problems.vector(_join(path, "position"), raw.get("position", [0, 0, 0]), 3)
+    rotation = None
+    if "rpy" in raw and "quaternion" in raw:
+        problems.add(path, "give either rpy or quaternion, not both")
+    elif "rpy" in raw:
+        rpy = problems.vector(_join(path, "rpy"), raw["rpy"], 3)
+        rotation = None if rpy is None else rpy_to_matrix(rpy)
+    elif "quaternion" in raw:
+        quat = problems.vector(_join(path, "quaternion"), raw["quaternion"], 4)
+        if quat is not None:
+            norm = float(np.linalg.norm(quat))
+            if abs(norm - 1.0) > 1e-6:
+                problems.add(
+                    _join(path, "quaternion"), f"must be a unit quaternion [w, x, y, z], got norm {norm:.6g}"
+                )
+            else:
+                rotation = quat_to_matrix(quat)
+    return pose_matrix(position if position is not None else np.zeros(3), rotation)
+
+
+def parse_shape(problems: Problems, path: str, raw, allowed_extra=()) -> tuple[Shape | None, str, tuple]:
+    """A ``primitive`` or ``mesh`` (+ ``scale``, ``collision``) entry.
+
+    Returns
+    -------
+    shape : Shape or None
+    collision : str
+    notes : tuple of str
+    """
+    keys = ("primitive", "mesh", "scale", "collision") + tuple(allowed_extra)
+    raw = problems.mapping(path, raw, keys)
+    if raw is None:
+        return None, "mesh", ()
+    has_primitive, has_mesh = "primitive" in raw, "mesh" in raw
+    if has_primitive == has_mesh:
+        problems.add(path, "give exactly one of primitive or mesh")
+        return None, "mesh", ()
+    collision = problems.choice(_join(path, "collision"), raw.get("collision", "mesh"), COLLISION_MODES) or "mesh"
+    if has_primitive:
+        return parse_primitive(problems, _join(path, "primitive"), raw["primitive"]), collision, ()
+    scale = problems.number(_join(path, "scale"), raw.get("scale", 1.0), positive=True)
+    mesh_path = raw["mesh"]
+    if not isinstance(mesh_path, str) or not mesh_path:
+        problems.add(_join(path, "mesh"), f"must be a file path, got {_fmt(mesh_path)}")
+        return None, collision, ()
+    if scale is None:
+        return None, collision, ()
+    from .geometry.meshes import load_mesh
+
+    full = (problems.base_dir / mesh_path).resolve()
+    try:
+        mesh, report = load_mesh(full, scale)
+    except GeometryError as exc:
+        problems.add(_join(path, "mesh"), str(exc).replace(f"{full}: ", "") + f": {full}")
+        return None, collision, ()
+    shape = Shape.from_mesh(mesh, source=str(full))
+    notes = tuple(report.warnings())
+    if collision == "convex":
+        from .geometry.decompose import decompose
+
+        shape, dec = decompose(mesh)
+        notes += (f"convex decomposition: {dec.pieces} pieces, max outside {dec.max_outside:.3g}",)
+    return shape, collision, notes
+
+
+def parse_primitive(problems: Problems, path: str, raw) -> Shape | None:
+    if not isinstance(raw, dict):
+        problems.add(path, f"must be a mapping with a type, got {_fmt(raw)}")
+        return None
+    kind = problems.choice(_join(path, "type"), raw.get("type"), tuple(PRIMITIVE_PARAMS))
+    if kind is None:
+        return None
+    spec = PRIMITIVE_PARAMS[kind]
+    problems.mapping(path, raw, ("type",) + tuple(spec), required=tuple(spec))
+    values, ok = {}, True
+    for name, count in spec.items():
+        if name not in raw:
+            ok = False
+            continue
+        key = _join(path, name)
+        value = (
+            problems.vector(key, raw[name], count, positive=True)
+            if count > 1
+            else problems.number(key, raw[name], positive=True)
+        )
+        ok = ok and value is not None
+        values[name] = value
+    if ok and kind == "torus" and values["minor_radius"] >= values["major_radius"]:
+        problems.add(
+            _join(path, "minor_radius"),
+            f"must be < major_radius ({_fmt(values['major_radius'])}), got {_fmt(values['minor_radius'])}",
+        )
+        ok = False
+    return Shape.primitive(kind, **values) if ok else None
+
+
+def parse_body(problems: Problems, path: str, raw, index: int, *, moving: bool) -> BodySpec | None:
+    extra = ("name", "pose") + (("direction",) if moving else ())
+    shape, _, _ = parse_shape(problems, path, raw, allowed_extra=extra)
+    if not isinstance(raw, dict):
+        return None
+    pose = parse_pose(problems, _join(path, "pose"), raw.get("pose"))
+    direction = None
+    if moving:
+        direction = problems.vector(_join(path, "direction"), raw.get("direction", [0, 0, 0]), 3)
+    name = raw.get("name", f"{'effector' if moving else 'environment'}{index}")
+    if shape is None or (moving and direction is None):
+        return None
+    return BodySpec(name=str(name), shape=shape, pose=pose, direction=direction)
+
+
+def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> PlannerSettings:
+    if raw is None:
+        return base
+    raw = problems.mapping(path, raw, ("name", "time_limit", "trials", "seed", "resolution"))
+    if raw is None:
+        return base
+    names = base.names
+    if "name" in raw:
+        value = raw["name"]
+        listed = value if isinstance(value, list) else [value]
+        if not listed or not all(isinstance(n, str) for n in listed):
+            problems.add(_join(path, "name"), f"must be a planner name or a list of names, got {_fmt(value)}")
+        else:
+            bad = [(n, check_planner_name(n)) for n in listed]
+            for n, problem in bad:
+                if problem is not None:
+                    problems.add(_join(path, "name"), problem)
+            names = tuple(listed)
+    time_limit = base.time_limit
+    if "time_limit" in raw:
+        time_limit = problems.number(_join(path, "time_limit"), raw["time_limit"], positive=True) or base.time_limit
+    trials = base.trials
+    if "trials" in raw:
+        trials = problems.integer(_join(path, "trials"), raw["trials"], minimum=1) or base.trials
+    seed = base.seed
+    if "seed" in raw:
+        seed = problems.integer(_join(path, "seed"), raw["seed"], minimum=1) or base.seed
+    resolution = base.resolution
+    if "resolution" in raw and raw["resolution"] is not None:
+        resolution = problems.number(_join(path, "resolution"), raw["resolution"], positive=True)
+    return PlannerSettings(names=names, time_limit=time_limit, trials=trials, seed=seed, resolution=resolution)
+
+
+def parse_tolerances(problems: Problems, path: str, raw, base: ToleranceSettings) -> ToleranceSettings:
+    if raw is None:
+        return base
+    raw = problems.mapping(path, raw, ("contact", "margin", "clearance_floor"))
+    if raw is None:
+        return base
+    values = {}
+    for key in ("contact", "margin", "clearance_floor"):
+        values[key] = getattr(base, key)
+        if key in raw:
+            values[key] = problems.number(_join(path, key), raw[key], nonnegative=True)
+    return ToleranceSettings(**values)
+
+
+def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_raw) -> SeparationSpec | None:
+    if not isinstance(raw, dict):
+        problems.add(path, f"must be a mapping {{start, stop, step}} or {{values}}, got {_fmt(raw)}")
+        return None
+    if "values" in raw:
+        problems.mapping(path, raw, ("values",))
+        values = raw["values"]
+        if not isinstance(values, list) or not values:
+            problems.add(_join(path, "values"), f"must be a non-empty list of numbers, got {_fmt(values)}")
+            return None
+        parsed = [problems.number(f"{path}.values[{i}]", v, nonnegative=True) for i, v in enumerate(values)]
+        if any(v is None for v in parsed):
+            return None
+        values = tuple(sorted(set(parsed)))
+    else:
+        raw = problems.mapping(path, raw, ("start", "stop", "step"), required=("start", "stop", "step"))
+        if raw is None or not all(k in raw for k in ("start", "stop", "step")):
+            return None
+        start = problems.number(_join(path, "start"), raw["start"], nonnegative=True)
+        stop = problems.number(_join(path, "stop"), raw["stop"], nonnegative=True)
+        step = problems.number(_join(path, "step"), raw["step"], positive=True)
+        if start is None or stop is None or step is None:
+            return None
+        if start > stop:
+            problems.add(path, f"empty range: start {_fmt(start)} > stop {_fmt(stop)}")
+            return None
+        count = int(np.floor((stop - start) / step + 1e-9)) + 1
+        values = tuple(float(round(start + i * step, 12)) for i in range(count))
+    default_tolerance = (values[-1] - values[0]) / 64 if len(values) > 1 else 1.0
+    tolerance = default_tolerance
+    if tolerance_raw is not None:
+        tolerance = problems.number(_join(path.rsplit(".", 1)[0], "tolerance"), tolerance_raw, positive=True)
+        if tolerance is None:
+            return None
+    if search == "bisect" and len(values) < 2:
+        problems.add(path, f"bisect needs a range with start < stop, got {_fmt(list(values))}")
+        return None
+    return SeparationSpec(values=values, tolerance=float(tolerance))
+
+
+# --------------------------------------------------------------------------
+# Top level
+# --------------------------------------------------------------------------
+TOP_KEYS = ("units", "planner", "tolerances", "objects", "cages")
+COMMON_CAGE_KEYS = (
+    "name",
+    "type",
+    "object",
+    "object_pose",
+    "environment",
+    "separation",
+    "search",
+    "tolerance",
+    "planner",
+    "tolerances",
+)
+
+
+def _cage_types() -> dict:
+    from .cages import CAGE_TYPES
+
+    return CAGE_TYPES
+
+
+def read_yaml(path: Path) -> dict:
+    """Parse a YAML file safely; malformed YAML is a ConfigError with the position."""
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError([f"{path}: file not found"], source=str(path))
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise ConfigError([f"malformed YAML{where}: {problem}"], source=str(path)) from None
+    if not isinstance(data, dict):
+        raise ConfigError([f"top level: must be a mapping, got {_fmt(data)}"], source=str(path))
+    return data
+
+
+def load_config(path) -> Config:
+    """Load and validate a configuration file.
+
+    Raises
+    ------
+    ConfigError
+        Listing every problem found.
+    """
+    path = Path(path)
+    raw = read_yaml(path)
+    problems = Problems(path.parent.resolve())
+    problems.mapping("", raw, TOP_KEYS, required=("objects", "cages"))
+    units = problems.choice("units", raw.get("units", "m"), UNITS) or "m"
+    planner = parse_planner(problems, "planner", raw.get("planner"), PlannerSettings())
+    tolerances = parse_tolerances(problems, "tolerances", raw.get("tolerances"), ToleranceSettings())
+
+    objects: dict[str, ObjectSpec] = {}
+    raw_objects = raw.get("objects", {})
+    if isinstance(raw_objects, dict):
+        for name, spec in raw_objects.items():
+            shape, collision, notes = parse_shape(problems, f"objects.{name}", spec)
+            if shape is not None:
+                objects[name] = ObjectSpec(name=str(name), shape=shape, collision=collision, notes=notes)
+    elif "objects" in raw:
+        problems.add("objects", f"must be a mapping of name -> shape, got {_fmt(raw_objects)}")
+
+    cages = []
+    raw_cages = raw.get("cages", [])
+    if not isinstance(raw_cages, list) or (not raw_cages and "cages" in raw):
+        problems.add("cages", f"must be a non-empty list, got {_fmt(raw_cages)}")
+        raw_cages = []
+    names_seen = set()
+    for index, raw_cage in enumerate(raw_cages):
+        cage = parse_cage(problems, f"cages[{index}]", raw_cage, index, objects, raw_objects, planner, tolerances)
+        if cage is not None:
+            if cage.name in names_seen:
+                problems.add(f"cages[{index}].name", f"duplicate cage name {cage.name!r}")
+            names_seen.add(cage.name)
+            cages.append(cage)
+    if problems.items:
+        raise ConfigError(problems.items, source=str(path))
+    return Config(path=path, units=units, objects=objects, cages=tuple(cages), raw=raw)
+
+
+def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolerances) -> CageSpec | None:
+    cage_types = _cage_types()
+    if not isinstance(raw, dict):
+        problems.add(path, f"must be a mapping, got {_fmt(raw)}")
+        return None
+    kind = problems.choice(_join(path, "type"), raw.get("type", "custom"), tuple(cage_types))
+    if kind is None:
+        return None
+    builder = cage_types[kind]
+    problems.mapping(path, raw, COMMON_CAGE_KEYS + builder.keys, required=("object", "separation") + builder.required)
+    name = str(raw.get("name", f"cage{index}"))
+    object_name = raw.get("object")
+    obj = None
+    if object_name is not None and object_name not in objects:
+        if isinstance(raw_objects, dict) and object_name in raw_objects:
+            pass  # the object itself is invalid: already reported
+        else:
+            close = difflib.get_close_matches(str(object_name), list(objects), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else f"; defined: {', '.join(objects) or 'none'}"
+            problems.add(_join(path, "object"), f"unknown object {_fmt(object_name)}{hint}")
+    else:
+        obj = objects.get(object_name)
+    search = problems.choice(_join(path, "search"), raw.get("search", "sweep"), SEARCH_METHODS) or "sweep"
+    separation = None
+    if "separation" in raw:
+        separation = parse_separation(problems, _join(path, "separation"), raw["separation"], search, raw.get("tolerance"))
+    cage_planner = parse_planner(problems, _join(path, "planner"), raw.get("planner"), planner)
+    cage_tolerances = parse_tolerances(problems, _join(path, "tolerances"), raw.get("tolerances"), tolerances)
+    object_pose = parse_pose(problems, _join(path, "object_pose"), raw.get("object_pose"))
+    environment = []
+    raw_env = raw.get("environment", [])
+    if not isinstance(raw_env, list):
+        problems.add(_join(path, "environment"), f"must be a list of bodies, got {_fmt(raw_env)}")
+        raw_env = []
+    for i, body in enumerate(raw_env):
+        parsed = parse_body(problems, f"{path}.environment[{i}]", body, i, moving=False)
+        if parsed is not None:
+            environment.append(parsed)
+    count_before = len(problems.items)
+    family = None
+    if obj is not None:
+        family = builder.build(problems, path, raw, obj, object_pose, tuple(environment))
+    if family is None or separation is None or len(problems.items) > count_before:
+        return None
+    digest = hashlib.sha256(
+        json.dumps(
+            {
+                "cage": raw,
+                "object": raw_objects.get(object_name),
+                "planner": cage_planner.__dict__,
+                "tolerances": cage_tolerances.__dict__,
+            },
+            sort_keys=True,
+            default=str,
+        ).encode()
+    ).hexdigest()[:16]
+    return CageSpec(
+        name=name,
+        type=kind,
+        object=str(object_name),
+        family=family,
+        separation=separation,
+        search=search,
+        planner=cage_planner,
+        tolerances=cage_tolerances,
+        config_hash=digest,
+    )

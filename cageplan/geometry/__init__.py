@@ -1,0 +1,1 @@
+"""Pure geometry: poses, shapes, meshes, convex decomposition (numpy/trimesh only)."""

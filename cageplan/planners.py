@@ -1,0 +1,88 @@
+"""Registry of OMPL geometric planners.
+
+Names are listed without importing OMPL, so configs can be validated fast.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .errors import PlannerError
+
+
+@dataclass(frozen=True)
+class PlannerInfo:
+    """One registered planner.
+
+    Attributes
+    ----------
+    name : str
+        The OMPL class name in ``ompl.geometric``.
+    optimizing : bool
+        Asymptotically optimal planners keep refining after the first
+        solution; they get a cost threshold so that they stop at it.
+    bidirectional : bool
+        Grows a tree from the goal too (needs goal samples).
+    """
+
+    name: str
+    optimizing: bool = False
+    bidirectional: bool = False
+
+
+PLANNERS: dict[str, PlannerInfo] = {
+    info.name: info
+    for info in [
+        PlannerInfo("RRT"),
+        PlannerInfo("RRTConnect", bidirectional=True),
+        PlannerInfo("KPIECE1"),
+        PlannerInfo("BKPIECE1", bidirectional=True),
+        PlannerInfo("LBKPIECE1", bidirectional=True),
+        PlannerInfo("RRTstar", optimizing=True),
+        PlannerInfo("InformedRRTstar", optimizing=True),
+        PlannerInfo("SORRTstar", optimizing=True),
+        PlannerInfo("BITstar", optimizing=True),
+        PlannerInfo("AORRTC", optimizing=True, bidirectional=True),
+        PlannerInfo("FMT", optimizing=True),
+        PlannerInfo("BFMT", optimizing=True, bidirectional=True),
+    ]
+}
+
+#: Planners the bindings have but that hung with a Python validity checker
+#: (they grow their roadmap in a second thread; DESIGN §10).
+UNSUPPORTED = {
+    "PRM": "it hung with a Python validity checker (roadmap grown in a second thread)",
+    "PRMstar": "it hung with a Python validity checker (roadmap grown in a second thread)",
+}
+
+#: Default portfolio, cycled over trials. Chosen by measurement (see
+#: bench/planner_portfolio.py): KPIECE1 solved the narrow passages that
+#: RRTConnect missed, RRTConnect is fastest on open scenes, RRT is the
+#: papers' planner.
+DEFAULT_PORTFOLIO = ("KPIECE1", "RRTConnect", "RRT")
+
+
+def check_planner_name(name: str) -> str | None:
+    """Why ``name`` is not a usable planner, or ``None`` when it is."""
+    if name in PLANNERS:
+        return None
+    available = ", ".join(sorted(PLANNERS))
+    if name in UNSUPPORTED:
+        return f"planner {name!r} is not supported: {UNSUPPORTED[name]}; available: {available}"
+    return f"unknown planner {name!r}; available: {available}"
+
+
+def make_planner(name: str, space_information):
+    """Instantiate an OMPL planner by name.
+
+    Raises
+    ------
+    PlannerError
+        For unknown or unsupported names, listing the available ones.
+    """
+    problem = check_planner_name(name)
+    if problem is not None:
+        raise PlannerError(problem)
+    from ompl import geometric as og
+
+    return getattr(og, name)(space_information)

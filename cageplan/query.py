@@ -1,0 +1,259 @@
+"""One certified escape query: Scene -> CollisionWorld -> plan -> certify -> EscapeResult."""
+
+from __future__ import annotations
+
+import enum
+import itertools
+import logging
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .certify import certify_path
+from .escape import EscapeProblem, PlanStatus, plan_escape
+from .geometry.transforms import matrix_to_quat
+from .scene import Scene
+from .tolerances import DEFAULT_TOLERANCES, Tolerances
+from .world import CollisionWorld
+
+log = logging.getLogger(__name__)
+
+#: Times a query refines its resolution after a path fails certification.
+MAX_REFINEMENTS = 3
+#: Resolution divisor per refinement.
+REFINE_FACTOR = 4.0
+
+
+class Verdict(enum.Enum):
+    """The answer of one escape query."""
+
+    ESCAPED = "escaped"  #: a certified escape path exists
+    NO_ESCAPE_FOUND = "no_escape_found"  #: the budget was used up; evidence, not proof
+    UNCERTIFIED = "uncertified"  #: planner paths were found but none passed certification
+    INVALID_START = "invalid_start"  #: the object penetrates a body at the start
+
+
+@dataclass(frozen=True)
+class QuerySettings:
+    """Budget and tolerances of one query, in scene units (``None``: derived from the scene).
+
+    Attributes
+    ----------
+    planner : str
+    time_limit : float
+        Planning seconds in total, refinements included.
+    seed : int
+    resolution, contact, margin, clearance_floor : float or None
+    """
+
+    planner: str = "RRTConnect"
+    time_limit: float = 1.0
+    seed: int = 1
+    resolution: float | None = None
+    contact: float | None = None
+    margin: float | None = None
+    clearance_floor: float | None = None
+
+
+@dataclass(frozen=True)
+class EscapeResult:
+    """Everything one query reports.
+
+    Attributes
+    ----------
+    verdict : Verdict
+    time_s : float
+        Wall time of the query (planning plus certification).
+    states_checked : int
+        Validity checks made by the planner(s).
+    planner : str
+    seed : int
+    attempts : int
+        Planner runs (1 + refinements after failed certifications).
+    tunnels_caught : int
+        Planner paths that certification rejected.
+    resolution : float
+        The final motion-checking resolution (length).
+    margin, contact_tolerance, clearance_floor : float
+        Tolerances used, in scene units.
+    start_lift : float
+        Distance the start was moved to resolve contact (<= contact tolerance).
+    invalid_pairs : tuple of str
+        For ``INVALID_START``: the bodies the object penetrates or is enclosed by.
+    path : (n, 7) float
+        The certified path (empty otherwise).
+    min_clearance : float
+        Smallest clearance along the certified path (nan otherwise).
+    message : str
+    """
+
+    verdict: Verdict
+    time_s: float
+    states_checked: int
+    planner: str
+    seed: int
+    attempts: int = 0
+    tunnels_caught: int = 0
+    resolution: float = float("nan")
+    margin: float = 0.0
+    contact_tolerance: float = 0.0
+    clearance_floor: float = 0.0
+    start_lift: float = 0.0
+    invalid_pairs: tuple = ()
+    path: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)), repr=False)
+    min_clearance: float = float("nan")
+    message: str = ""
+
+    @property
+    def path_length(self) -> float:
+        if len(self.path) < 2:
+            return 0.0
+        return float(np.linalg.norm(np.diff(self.path[:, :3], axis=0), axis=1).sum())
+
+
+def _lift_directions() -> np.ndarray:
+    """Unit directions tried to resolve start contact, straight up first."""
+    grid = [d for d in itertools.product((-1, 0, 1), repeat=3) if any(d)]
+    grid.sort(key=lambda d: (-d[2], sum(abs(v) for v in d)))
+    directions = np.array(grid, dtype=np.float64)
+    return directions / np.linalg.norm(directions, axis=1, keepdims=True)
+
+
+LIFT_DIRECTIONS = _lift_directions()
+
+
+def resolve_start(world: CollisionWorld, position, quat, max_lift: float) -> tuple[np.ndarray | None, float]:
+    """A start the planner accepts, within ``max_lift`` of the given one.
+
+    Touching is not penetrating: an object resting on a table is in contact,
+    and the margin-inflated planning shape then overlaps the table. Moving
+    the object by a distance within the contact tolerance resolves that.
+
+    Returns
+    -------
+    position : (3,) float or None
+        ``None`` when no such start exists.
+    lift : float
+    """
+    position = np.asarray(position, dtype=np.float64)
+    if world.is_free(position, quat):
+        return position, 0.0
+    for magnitude in (0.25 * max_lift, 0.5 * max_lift, max_lift):
+        best, best_clearance = None, -np.inf
+        for direction in LIFT_DIRECTIONS:
+            candidate = position + magnitude * direction
+            if world.is_free(candidate, quat):
+                c = world.clearance(candidate, quat)
+                if c > best_clearance:
+                    best, best_clearance = candidate, c
+        if best is not None:
+            return best, float(magnitude)
+    return None, 0.0
+
+
+def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DEFAULT_TOLERANCES) -> EscapeResult:
+    """Ask whether the object can escape the scene, with a certified answer.
+
+    Parameters
+    ----------
+    scene : Scene
+    settings : QuerySettings
+    tolerances : Tolerances
+        Relative defaults for whatever ``settings`` leaves ``None``.
+
+    Returns
+    -------
+    result : EscapeResult
+    """
+    began = time.perf_counter()
+    L = scene.object_radius
+    margin = settings.margin if settings.margin is not None else tolerances.margin * L
+    contact = settings.contact if settings.contact is not None else tolerances.contact * L
+    floor = settings.clearance_floor if settings.clearance_floor is not None else tolerances.clearance_floor * L
+    floor = min(floor, 0.5 * margin) if margin > 0 else floor
+    resolution = settings.resolution or tolerances.resolution * scene.thinnest_feature()
+    common = dict(
+        planner=settings.planner,
+        seed=settings.seed,
+        margin=margin,
+        contact_tolerance=contact,
+        clearance_floor=floor,
+        resolution=resolution,
+    )
+    world = CollisionWorld(scene, margin=margin)
+    pose = scene.object.pose
+    start_position, start_quat = pose[:3, 3].copy(), matrix_to_quat(pose[:3, :3])
+
+    # -- start validity: penetration, containment, contact ------------------
+    enclosed = world.contained_in(start_position, start_quat)
+    lifted, lift = resolve_start(world, start_position, start_quat, contact + margin)
+    if enclosed or lifted is None:
+        pairs = tuple(enclosed) or tuple(world.colliding(start_position, start_quat))
+        if not pairs:  # only the inflated shape collides: name the nearest bodies
+            pairs = tuple(c.body for c in world.contacts(start_position, start_quat) if c.distance < margin + contact)
+        what = "is enclosed by" if enclosed else "penetrates"
+        message = f"object {scene.object.name!r} {what} " + ", ".join(repr(p) for p in pairs) + " at the start pose"
+        return EscapeResult(
+            Verdict.INVALID_START, time.perf_counter() - began, world.checks, invalid_pairs=pairs, message=message, **common
+        )
+
+    # -- plan, certify, refine ----------------------------------------------
+    center, effector_radius = scene.effector_sphere()
+    goal_radius = effector_radius + L * (1.0 + tolerances.goal_margin)
+    rng = np.random.default_rng(settings.seed)
+    checks, attempts, tunnels = 0, 0, 0
+    start_state = np.concatenate([lifted, start_quat])
+    while attempts <= MAX_REFINEMENTS:
+        remaining = settings.time_limit - (time.perf_counter() - began)
+        if remaining <= 0:
+            break
+        problem = EscapeProblem(
+            is_valid=world.is_free,
+            start=start_state,
+            length_scale=L,
+            center=center,
+            goal_radius=goal_radius,
+            resolution=resolution,
+        )
+        outcome = plan_escape(problem, settings.planner, remaining, rng)
+        attempts += 1
+        checks += outcome.checks
+        if outcome.status is not PlanStatus.EXACT:
+            break
+        certificate = certify_path(outcome.path, world.clearance, L, floor, tolerances.max_certify_steps)
+        if certificate.certified:
+            common["resolution"] = resolution
+            return EscapeResult(
+                Verdict.ESCAPED,
+                time.perf_counter() - began,
+                checks,
+                attempts=attempts,
+                tunnels_caught=tunnels,
+                start_lift=lift,
+                path=outcome.path,
+                min_clearance=certificate.min_clearance,
+                message=f"certified in {certificate.steps} clearance steps",
+                **common,
+            )
+        tunnels += 1
+        log.info("path rejected by certification (%s); refining resolution %.3g", certificate.reason, resolution)
+        resolution /= REFINE_FACTOR
+        common["resolution"] = resolution
+    verdict = Verdict.UNCERTIFIED if tunnels else Verdict.NO_ESCAPE_FOUND
+    budget = f"{settings.planner}, {settings.time_limit:g} s, {checks} states checked"
+    message = (
+        f"{tunnels} planner path(s) failed certification; budget {budget}"
+        if tunnels
+        else f"no escape found within budget: {budget}"
+    )
+    return EscapeResult(
+        verdict,
+        time.perf_counter() - began,
+        checks,
+        attempts=attempts,
+        tunnels_caught=tunnels,
+        start_lift=lift,
+        message=message,
+        **common,
+    )

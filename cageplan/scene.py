@@ -1,0 +1,137 @@
+"""Scenes: numpy-only descriptions of one escape query's bodies.
+
+A Scene knows nothing of FCL or OMPL. The object is stored in a *centred*
+frame (origin at the centre of its bounds), so that the planner rotates it
+about its middle and ``radius`` bounds every point's distance to the origin.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .geometry.shapes import Shape
+from .geometry.transforms import pose_matrix
+
+
+@dataclass(frozen=True)
+class Body:
+    """A shape at a pose.
+
+    Attributes
+    ----------
+    name : str
+    shape : Shape
+    pose : (4, 4) float
+    """
+
+    name: str
+    shape: Shape
+    pose: np.ndarray
+
+    def world_vertices(self) -> np.ndarray:
+        """Mesh vertices in the world frame, (n, 3) float."""
+        vertices = self.shape.local_vertices()
+        return vertices @ self.pose[:3, :3].T + self.pose[:3, 3]
+
+    def bounding_sphere(self) -> tuple[np.ndarray, float]:
+        """World centre and radius of a sphere containing the body."""
+        center, radius = self.shape.bounding_center_radius()
+        return self.pose[:3, :3] @ center + self.pose[:3, 3], radius
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Everything one escape query needs, as plain geometry.
+
+    Attributes
+    ----------
+    object : Body
+        The moving body, in its centred frame, at its start pose.
+    effectors : tuple of Body
+    environment : tuple of Body
+    separation : float
+    """
+
+    object: Body
+    effectors: tuple
+    environment: tuple = ()
+    separation: float = 0.0
+
+    @property
+    def obstacles(self) -> tuple:
+        return tuple(self.effectors) + tuple(self.environment)
+
+    @property
+    def object_radius(self) -> float:
+        return self.object.shape.bounding_center_radius()[1]
+
+    def thinnest_feature(self) -> float:
+        """The thinnest feature among the object and the effectors (the environment is usually huge)."""
+        bodies = [self.object] + list(self.effectors or self.environment)
+        return min(body.shape.thinnest_feature() for body in bodies)
+
+    def effector_sphere(self) -> tuple[np.ndarray, float]:
+        """Centre and radius of a sphere containing every effector and the object's start.
+
+        Returns
+        -------
+        center : (3,) float
+        radius : float
+        """
+        spheres = [body.bounding_sphere() for body in self.effectors] or [self.object.bounding_sphere()]
+        centers = np.array([c for c, _ in spheres])
+        center = centers.mean(axis=0)
+        radius = max(float(np.linalg.norm(c - center)) + r for c, r in spheres)
+        start = self.object.pose[:3, 3]
+        radius = max(radius, float(np.linalg.norm(start - center)))
+        return center, radius
+
+
+def centred_object(name: str, shape: Shape, pose: np.ndarray) -> Body:
+    """The object as a Body in its centred frame.
+
+    Parameters
+    ----------
+    shape : Shape
+        In the object's own frame.
+    pose : (4, 4) float
+        The object's pose (of its own frame).
+    """
+    center, _ = shape.bounding_center_radius()
+    if shape.is_primitive or not np.any(center):
+        return Body(name=name, shape=shape, pose=np.array(pose, dtype=np.float64))
+    return Body(name=name, shape=shape.translated(center), pose=pose @ pose_matrix(center))
+
+
+@dataclass(frozen=True)
+class CageFamily:
+    """Base of every cage builder's result: ``s -> Scene``.
+
+    Attributes
+    ----------
+    object : Body
+        Centred object at its start pose.
+    environment : tuple of Body
+    contact_separation : float or None
+        Separation at which the effectors touch the object, where known.
+    analytic : dict
+        Analytic reference values (e.g. ``analytic_caged_max``) for reports.
+    """
+
+    object: Body
+    environment: tuple
+    contact_separation: float | None = None
+    analytic: dict = field(default_factory=dict)
+
+    def effectors_at(self, separation: float) -> tuple:
+        raise NotImplementedError
+
+    def scene(self, separation: float) -> Scene:
+        return Scene(
+            object=self.object,
+            effectors=self.effectors_at(separation),
+            environment=self.environment,
+            separation=float(separation),
+        )

@@ -1,0 +1,211 @@
+"""Collision world: a Scene turned into FCL objects, built once.
+
+The object is the only moving body. Two versions of it are kept: the true
+shape (for certification and start checks) and the shape inflated by the
+planning margin ``ε`` (for the planner's validity checks), see DESIGN §5.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from .geometry.shapes import Shape
+from .scene import Scene
+
+log = logging.getLogger(__name__)
+
+
+def fcl_geometries(shape: Shape) -> list:
+    """FCL geometries of a shape in its local frame.
+
+    Primitives are exact solids; meshes (and tori, which FCL lacks) are BVH
+    surfaces; convex decompositions are one ``fcl.Convex`` per piece.
+    """
+    import fcl
+
+    if shape.kind == "box":
+        return [fcl.Box(*shape.param("extents"))]
+    if shape.kind == "sphere":
+        return [fcl.Sphere(shape.param("radius"))]
+    if shape.kind == "cylinder":
+        return [fcl.Cylinder(shape.param("radius"), shape.param("height"))]
+    if shape.kind == "capsule":
+        return [fcl.Capsule(shape.param("radius"), shape.param("height"))]
+    if shape.kind == "cone":
+        return [fcl.Cone(shape.param("radius"), shape.param("height"))]
+    if shape.kind == "convex":
+        geometries = []
+        for piece in shape.pieces:
+            faces = np.asarray(piece.faces, dtype=np.int64)
+            flat = np.column_stack([np.full(len(faces), 3), faces]).ravel()
+            geometries.append(fcl.Convex(np.asarray(piece.vertices, dtype=np.float64), len(faces), flat))
+        return geometries
+    mesh = shape.to_trimesh()
+    bvh = fcl.BVHModel()
+    bvh.beginModel(len(mesh.vertices), len(mesh.faces))
+    bvh.addSubModel(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64))
+    bvh.endModel()
+    return [bvh]
+
+
+def _fcl_transform(pose: np.ndarray):
+    import fcl
+
+    return fcl.Transform(np.asarray(pose[:3, :3], dtype=np.float64), np.asarray(pose[:3, 3], dtype=np.float64))
+
+
+@dataclass(frozen=True)
+class Contact:
+    """A pair found in contact or collision.
+
+    Attributes
+    ----------
+    body : str
+        The obstacle's name.
+    distance : float
+        Signed distance (negative: penetration depth, where FCL can tell;
+        meshes report -1 for any penetration).
+    """
+
+    body: str
+    distance: float
+
+
+class CollisionWorld:
+    """FCL objects of one Scene.
+
+    Parameters
+    ----------
+    scene : Scene
+    margin : float
+        Planning inflation ``ε`` of the object, in scene units.
+    """
+
+    def __init__(self, scene: Scene, margin: float = 0.0):
+        import fcl
+
+        self._fcl = fcl
+        self.scene = scene
+        self.margin = float(margin)
+        self.names: list[str] = []
+        self._obstacles: list = []  # (name index, CollisionObject)
+        for index, body in enumerate(scene.obstacles):
+            self.names.append(body.name)
+            transform = _fcl_transform(body.pose)
+            for geometry in fcl_geometries(body.shape):
+                self._obstacles.append((index, fcl.CollisionObject(geometry, transform)))
+        self._object = [fcl.CollisionObject(g, fcl.Transform()) for g in fcl_geometries(scene.object.shape)]
+        inflated = scene.object.shape.inflated(self.margin) if self.margin > 0 else scene.object.shape
+        self._planning_object = (
+            self._object
+            if inflated is scene.object.shape
+            else [fcl.CollisionObject(g, fcl.Transform()) for g in fcl_geometries(inflated)]
+        )
+        self._surface_object = scene.object.shape.kind not in ("box", "sphere", "cylinder", "capsule", "cone", "convex")
+        self._position = np.zeros(3)
+        self._quat = np.array([1.0, 0.0, 0.0, 0.0])
+        self._request = fcl.CollisionRequest()
+        self._result = fcl.CollisionResult()
+        self._distance_request = fcl.DistanceRequest(enable_signed_distance=True)
+        self.checks = 0
+
+    # -- posing ----------------------------------------------------------------
+    def _place(self, objects, position, quat) -> None:
+        p, q = self._position, self._quat
+        p[0], p[1], p[2] = position
+        q[0], q[1], q[2], q[3] = quat
+        for obj in objects:
+            obj.setTranslation(p)
+            obj.setQuatRotation(q)
+
+    # -- checks ------------------------------------------------------------------
+    def is_free(self, position, quat) -> bool:
+        """Planning check: the margin-inflated object touches nothing.
+
+        Parameters
+        ----------
+        position : (3,) float
+            Centre of the (centred) object.
+        quat : (4,) float
+            ``(w, x, y, z)``.
+        """
+        self.checks += 1
+        self._place(self._planning_object, position, quat)
+        collide, request, result = self._fcl.collide, self._request, self._result
+        for obj in self._planning_object:
+            for _, obstacle in self._obstacles:
+                if collide(obj, obstacle, request, result):
+                    return False
+        return True
+
+    def is_free_exact(self, position, quat) -> bool:
+        """The true object touches nothing."""
+        return not self.colliding(position, quat)
+
+    def colliding(self, position, quat) -> list[str]:
+        """Names of the obstacles the true object collides with at this pose."""
+        self._place(self._object, position, quat)
+        hits = []
+        for index, obstacle in self._obstacles:
+            for obj in self._object:
+                if self._fcl.collide(obj, obstacle, self._request, self._fcl.CollisionResult()):
+                    hits.append(self.names[index])
+                    break
+        return sorted(set(hits), key=hits.index)
+
+    def contacts(self, position, quat) -> list[Contact]:
+        """Signed distance of the true object to each obstacle, nearest first."""
+        self._place(self._object, position, quat)
+        nearest: dict[int, float] = {}
+        for index, obstacle in self._obstacles:
+            for obj in self._object:
+                d = self._fcl.distance(obj, obstacle, self._distance_request, self._fcl.DistanceResult())
+                nearest[index] = min(nearest.get(index, np.inf), d)
+        return sorted((Contact(self.names[i], float(d)) for i, d in nearest.items()), key=lambda c: c.distance)
+
+    def clearance(self, position, quat) -> float:
+        """Smallest signed distance of the true object to any obstacle (<= 0: in contact)."""
+        self._place(self._object, position, quat)
+        best = np.inf
+        distance, request, result_type = self._fcl.distance, self._distance_request, self._fcl.DistanceResult
+        for _, obstacle in self._obstacles:
+            for obj in self._object:
+                d = distance(obj, obstacle, request, result_type())
+                if d < best:
+                    best = d
+                    if best <= 0.0:
+                        return float(best)
+        return float(best)
+
+    def contained_in(self, position, quat) -> list[str]:
+        """Obstacles that enclose the object (or that it encloses) without touching.
+
+        FCL meshes are surfaces, so a mesh object floating inside a mesh
+        effector reports no collision. Checks one vertex of each side against
+        the other's mesh; only meaningful for watertight meshes.
+        """
+        from .geometry.transforms import quat_to_matrix
+
+        rotation = quat_to_matrix(quat)
+        object_mesh = self.scene.object.shape.to_trimesh()
+        object_point = object_mesh.vertices[0] @ rotation.T + np.asarray(position)
+        enclosed = []
+        for body in self.scene.obstacles:
+            body_is_surface = body.shape.kind in ("mesh", "torus")
+            if not (body_is_surface or self._surface_object):
+                continue  # solid vs solid: FCL already reports containment as collision
+            body_mesh = body.shape.to_trimesh()
+            if body_is_surface and body_mesh.is_watertight:
+                local = (object_point - body.pose[:3, 3]) @ body.pose[:3, :3]
+                if bool(body_mesh.contains(local[None])[0]):
+                    enclosed.append(body.name)
+                    continue
+            if self._surface_object and object_mesh.is_watertight:
+                point = body.pose[:3, :3] @ body_mesh.vertices[0] + body.pose[:3, 3]
+                local = (point - np.asarray(position)) @ rotation
+                if bool(object_mesh.contains(local[None])[0]):
+                    enclosed.append(body.name)
+        return enclosed
