@@ -152,6 +152,61 @@ def resolve_start(world: CollisionWorld, position, quat, max_lift: float) -> tup
     return None, 0.0
 
 
+@dataclass(frozen=True)
+class StartCheck:
+    """Whether the start pose is usable, and how contact was resolved.
+
+    Attributes
+    ----------
+    ok : bool
+    position : (3,) float
+        The (possibly lifted) start position.
+    quat : (4,) float
+    lift : float
+    pairs : tuple of str
+        Bodies penetrated or enclosing the object when not ``ok``.
+    message : str
+    """
+
+    ok: bool
+    position: np.ndarray
+    quat: np.ndarray
+    lift: float = 0.0
+    pairs: tuple = ()
+    message: str = ""
+
+
+def check_start(world: CollisionWorld, object_name: str, max_lift: float) -> StartCheck:
+    """Check the object's start pose in ``world``.
+
+    Touching within ``max_lift`` is resolved by a lift; a real penetration or
+    an enclosure (mesh inside mesh) is reported with the bodies involved.
+    """
+    pose = world.scene.object.pose
+    position, quat = pose[:3, 3].copy(), matrix_to_quat(pose[:3, :3])
+    enclosed = world.contained_in(position, quat)
+    lifted, lift = resolve_start(world, position, quat, max_lift)
+    if not enclosed and lifted is not None:
+        return StartCheck(True, lifted, quat, lift)
+    pairs = tuple(enclosed) or tuple(world.colliding(position, quat))
+    if not pairs:  # only the inflated planning shape collides: name the nearest bodies
+        pairs = tuple(c.body for c in world.contacts(position, quat) if c.distance < max_lift)
+    what = "is enclosed by" if enclosed else "penetrates"
+    message = f"object {object_name!r} {what} " + ", ".join(repr(p) for p in pairs) + " at the start pose"
+    return StartCheck(False, position, quat, 0.0, pairs, message)
+
+
+def resolve_tolerances(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DEFAULT_TOLERANCES) -> dict:
+    """Absolute margin, contact tolerance, clearance floor and resolution of a query."""
+    L = scene.object_radius
+    margin = settings.margin if settings.margin is not None else tolerances.margin * L
+    contact = settings.contact if settings.contact is not None else tolerances.contact * L
+    floor = settings.clearance_floor if settings.clearance_floor is not None else tolerances.clearance_floor * L
+    floor = min(floor, 0.5 * margin) if margin > 0 else floor
+    resolution = settings.resolution or tolerances.resolution * scene.thinnest_feature()
+    return dict(margin=margin, contact_tolerance=contact, clearance_floor=floor, resolution=resolution)
+
+
 def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DEFAULT_TOLERANCES) -> EscapeResult:
     """Ask whether the object can escape the scene, with a certified answer.
 
@@ -168,35 +223,24 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
     """
     began = time.perf_counter()
     L = scene.object_radius
-    margin = settings.margin if settings.margin is not None else tolerances.margin * L
-    contact = settings.contact if settings.contact is not None else tolerances.contact * L
-    floor = settings.clearance_floor if settings.clearance_floor is not None else tolerances.clearance_floor * L
-    floor = min(floor, 0.5 * margin) if margin > 0 else floor
-    resolution = settings.resolution or tolerances.resolution * scene.thinnest_feature()
-    common = dict(
-        planner=settings.planner,
-        seed=settings.seed,
-        margin=margin,
-        contact_tolerance=contact,
-        clearance_floor=floor,
-        resolution=resolution,
-    )
+    common = dict(planner=settings.planner, seed=settings.seed, **resolve_tolerances(scene, settings, tolerances))
+    margin, contact = common["margin"], common["contact_tolerance"]
+    floor, resolution = common["clearance_floor"], common["resolution"]
     world = CollisionWorld(scene, margin=margin)
-    pose = scene.object.pose
-    start_position, start_quat = pose[:3, 3].copy(), matrix_to_quat(pose[:3, :3])
 
     # -- start validity: penetration, containment, contact ------------------
-    enclosed = world.contained_in(start_position, start_quat)
-    lifted, lift = resolve_start(world, start_position, start_quat, contact + margin)
-    if enclosed or lifted is None:
-        pairs = tuple(enclosed) or tuple(world.colliding(start_position, start_quat))
-        if not pairs:  # only the inflated shape collides: name the nearest bodies
-            pairs = tuple(c.body for c in world.contacts(start_position, start_quat) if c.distance < margin + contact)
-        what = "is enclosed by" if enclosed else "penetrates"
-        message = f"object {scene.object.name!r} {what} " + ", ".join(repr(p) for p in pairs) + " at the start pose"
+    start = check_start(world, scene.object.name, contact + margin)
+    if not start.ok:
         return EscapeResult(
-            Verdict.INVALID_START, time.perf_counter() - began, world.checks, invalid_pairs=pairs, message=message, **common
+            Verdict.INVALID_START,
+            time.perf_counter() - began,
+            world.checks,
+            invalid_pairs=start.pairs,
+            message=start.message,
+            **common,
         )
+    lifted, lift = start.position, start.lift
+    start_quat = start.quat
 
     # -- plan, certify, refine ----------------------------------------------
     center, effector_radius = scene.effector_sphere()

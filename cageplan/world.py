@@ -18,6 +18,10 @@ from .scene import Scene
 log = logging.getLogger(__name__)
 
 
+#: Shapes FCL sees as surfaces (BVH meshes) rather than solids.
+SURFACE_KINDS = ("mesh", "torus")
+
+
 def fcl_geometries(shape: Shape) -> list:
     """FCL geometries of a shape in its local frame.
 
@@ -104,7 +108,7 @@ class CollisionWorld:
             if inflated is scene.object.shape
             else [fcl.CollisionObject(g, fcl.Transform()) for g in fcl_geometries(inflated)]
         )
-        self._surface_object = scene.object.shape.kind not in ("box", "sphere", "cylinder", "capsule", "cone", "convex")
+        self._surface_object = scene.object.shape.kind in SURFACE_KINDS
         self._position = np.zeros(3)
         self._quat = np.array([1.0, 0.0, 0.0, 0.0])
         self._request = fcl.CollisionRequest()
@@ -189,14 +193,17 @@ class CollisionWorld:
         """
         from .geometry.transforms import quat_to_matrix
 
+        surfaces = [body for body in self.scene.obstacles if body.shape.kind in SURFACE_KINDS]
+        if not surfaces and not self._surface_object:
+            return []  # solids only: FCL already reports containment as collision
         rotation = quat_to_matrix(quat)
         object_mesh = self.scene.object.shape.to_trimesh()
         object_point = object_mesh.vertices[0] @ rotation.T + np.asarray(position)
         enclosed = []
         for body in self.scene.obstacles:
-            body_is_surface = body.shape.kind in ("mesh", "torus")
+            body_is_surface = body.shape.kind in SURFACE_KINDS
             if not (body_is_surface or self._surface_object):
-                continue  # solid vs solid: FCL already reports containment as collision
+                continue
             body_mesh = body.shape.to_trimesh()
             if body_is_surface and body_mesh.is_watertight:
                 local = (object_point - body.pose[:3, 3]) @ body.pose[:3, :3]

@@ -1,0 +1,117 @@
+"""Command line: ``cageplan verify CONFIG``.
+
+Heavy imports happen inside the commands so that ``--help`` is fast.
+Exit codes: 0 done, 2 configuration error, 1 any other failure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import sys
+import time
+from pathlib import Path
+
+EXIT_OK, EXIT_FAILURE, EXIT_CONFIG = 0, 1, 2
+
+log = logging.getLogger("cageplan")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="cageplan",
+        description="Verify robotic cages: certified OMPL escape queries in an FCL world.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    verify = sub.add_parser("verify", help="run the escape-distance batch of a config file")
+    verify.add_argument("config", type=Path, help="YAML configuration")
+    verify.add_argument("--out", type=Path, default=None, help="output folder (default: results/<config stem>/)")
+    verify.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
+    verify.add_argument("--resume", action="store_true", help="skip queries already in queries.jsonl")
+    verify.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    verify.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
+    return parser
+
+
+def _setup_logging(verbosity: int) -> None:
+    level = logging.WARNING if verbosity <= 0 else logging.INFO if verbosity == 1 else logging.DEBUG
+    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s", stream=sys.stderr, force=True)
+    logging.getLogger("trimesh").setLevel(max(level, logging.ERROR))
+
+
+def main(argv=None) -> int:
+    """Entry point; returns the exit code instead of exiting (testable)."""
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return EXIT_CONFIG
+    _setup_logging(getattr(args, "verbose", 0))
+    from .errors import CageplanError, ConfigError
+
+    try:
+        if args.command == "verify":
+            return verify(args)
+    except ConfigError as exc:
+        sys.stderr.write(f"error: {exc}\n")
+        return EXIT_CONFIG
+    except CageplanError as exc:
+        sys.stderr.write(f"error: {exc}\n")
+        return EXIT_FAILURE
+    except KeyboardInterrupt:
+        sys.stderr.write("\ninterrupted: finished rows are saved; rerun with --resume to continue\n")
+        return EXIT_FAILURE
+    return EXIT_FAILURE
+
+
+def verify(args) -> int:
+    from .config import load_config
+    from .errors import ConfigError
+    from .preflight import preflight_problems
+    from .report.outputs import write_outputs
+    from .runner import Runner, default_workers
+
+    config = load_config(args.config)
+    problems = preflight_problems(config)
+    if problems:
+        raise ConfigError(problems, source=str(args.config))
+    if args.workers is not None and args.workers < 1:
+        raise ConfigError([f"--workers: must be >= 1, got {args.workers}"], source="command line")
+    out_dir = args.out or Path("results") / args.config.stem
+    workers = args.workers or default_workers()
+    started = time.time()
+    runner = Runner(config, out_dir, workers=workers, resume=args.resume, progress=sys.stderr)
+    summaries, rows = runner.run()
+    write_outputs(config, out_dir, summaries, rows, started=started, workers=workers, plots=not args.no_plots)
+    sys.stdout.write(_summary_text(summaries, out_dir, runner.reused))
+    return EXIT_OK
+
+
+def _summary_text(summaries, out_dir: Path, reused: int) -> str:
+    def cell(value):
+        return "-" if value is None else f"{value:.6g}"
+
+    lines = [f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}"]
+    for s in summaries:
+        lines.append(f"{s.cage:<28} {s.object:<14} {cell(s.caged_max):>10} {cell(s.escape_min):>10} {s.queries:>7}")
+    note = f" ({reused} resumed)" if reused else ""
+    lines.append(f"results written to {out_dir}/{note}")
+    return "\n".join(lines) + "\n"
+
+
+def console_main() -> None:
+    """Console-script entry: exit without running interpreter teardown.
+
+    nanobind prints "leaked ..." lines when OMPL objects survive until
+    interpreter shutdown; skipping the teardown keeps stderr clean.
+    """
+    code = main()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    logging.shutdown()
+    os._exit(code)
+
+
+if __name__ == "__main__":
+    console_main()

@@ -1,0 +1,1 @@
+"""Writers: tables (CSV, JSON, Markdown), plots and provenance."""

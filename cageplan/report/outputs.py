@@ -1,0 +1,77 @@
+"""Everything ``cageplan verify`` writes into its output folder."""
+
+from __future__ import annotations
+
+import json
+import logging
+import platform
+import time
+from pathlib import Path
+
+from .plots import plot_cage
+from .tables import write_summary
+
+log = logging.getLogger(__name__)
+
+
+def resolved_config(config) -> dict:
+    """The config as run: the raw file plus every default the run filled in."""
+    return {
+        "source": str(config.path),
+        "units": config.units,
+        "raw": config.raw,
+        "cages": [
+            {
+                "name": cage.name,
+                "type": cage.type,
+                "object": cage.object,
+                "search": cage.search,
+                "separations": list(cage.separation.values),
+                "tolerance": cage.separation.tolerance,
+                "contact_separation": cage.family.contact_separation,
+                "planner": {
+                    "names": list(cage.planner.names),
+                    "time_limit": cage.planner.time_limit,
+                    "trials": cage.planner.trials,
+                    "seed": cage.planner.seed,
+                    "resolution": cage.planner.resolution,
+                },
+                "tolerances": dict(cage.tolerances.__dict__),
+                "config_hash": cage.config_hash,
+            }
+            for cage in config.cages
+        ],
+    }
+
+
+def provenance(config, started: float, workers: int) -> dict:
+    from ..runner import python_environment
+
+    return {
+        "config": config.path.name,
+        "config_hashes": {cage.name: cage.config_hash for cage in config.cages},
+        "seeds": {cage.name: cage.planner.seed for cage in config.cages},
+        "packages": python_environment(),
+        "platform": platform.platform(),
+        "cpus": __import__("os").cpu_count(),
+        "workers": workers,
+        "started": time.strftime("%Y-%m-%dT%H:%M:%S%z", time.localtime(started)),
+        "wall_s": round(time.time() - started, 3),
+    }
+
+
+def write_outputs(config, out_dir: Path, summaries, rows, *, started: float, workers: int, plots: bool = True) -> None:
+    import yaml
+
+    out_dir = Path(out_dir)
+    info = provenance(config, started, workers)
+    plot_paths = {}
+    if plots:
+        for summary in summaries:
+            cage_rows = [r for r in rows if r["cage"] == summary.cage]
+            relative = Path("plots") / f"{summary.cage}.png"
+            plot_cage(summary, cage_rows, out_dir / relative)
+            plot_paths[summary.cage] = relative.as_posix()
+    write_summary(out_dir, summaries, rows, info, plot_paths)
+    (out_dir / "config.resolved.yaml").write_text(yaml.safe_dump(resolved_config(config), sort_keys=False))
+    (out_dir / "provenance.json").write_text(json.dumps(info, indent=2) + "\n")

@@ -1,0 +1,52 @@
+"""Per-cage plot: verdict and time to escape against separation."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+log = logging.getLogger(__name__)
+
+VERDICT_STYLE = {
+    "escaped": ("tab:red", "o"),
+    "no_escape_found": ("tab:blue", "s"),
+    "uncertified": ("tab:orange", "^"),
+    "invalid_start": ("tab:gray", "x"),
+}
+
+
+def plot_cage(summary, rows: list[dict], path: Path) -> Path:
+    """Write a PNG: query time per trial against separation, coloured by verdict.
+
+    Escaped points show the time to a certified escape; the others show the
+    budget they used. Vertical lines mark ``caged_max`` and ``escape_min``.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(figsize=(6.4, 3.6), dpi=110)
+    for verdict, (color, marker) in VERDICT_STYLE.items():
+        points = [(float(r["separation"]), float(r["time_s"])) for r in rows if r["verdict"] == verdict]
+        if points:
+            xs, ys = zip(*points)
+            axes.scatter(xs, ys, c=color, marker=marker, label=verdict.replace("_", " "), zorder=3)
+    if summary.caged_max is not None:
+        axes.axvline(summary.caged_max, color="tab:blue", ls="--", lw=1, label=f"caged_max {summary.caged_max:.4g}")
+    if summary.escape_min is not None:
+        axes.axvline(summary.escape_min, color="tab:red", ls="--", lw=1, label=f"escape_min {summary.escape_min:.4g}")
+    for name, value in summary.analytic.items():
+        if isinstance(value, (int, float)) and value == value:
+            axes.axvline(value, color="k", ls=":", lw=1, label=f"{name} {value:.4g}")
+    axes.set_xlabel(f"separation s [{summary.units}]")
+    axes.set_ylabel("query time [s]")
+    axes.set_yscale("log")
+    axes.set_title(f"{summary.cage} ({summary.object})")
+    axes.grid(True, which="both", alpha=0.3)
+    axes.legend(fontsize=7, loc="best")
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)
+    plt.close(figure)
+    return path

@@ -1,0 +1,115 @@
+"""Query and summary tables: CSV, JSON and Markdown."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+
+#: Leading columns of queries.csv (DESIGN §8); the rest follow in row order.
+QUERY_COLUMNS = (
+    "cage",
+    "object",
+    "separation",
+    "trial",
+    "seed",
+    "planner",
+    "verdict",
+    "time_s",
+    "states_checked",
+)
+
+
+def _cell(value) -> str:
+    """A CSV cell: empty where the value does not exist."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    if isinstance(value, float):
+        return f"{value:.10g}"
+    return str(value)
+
+
+def write_csv(path: Path, rows: list[dict], leading=()) -> None:
+    columns = list(leading)
+    for row in rows:
+        columns += [key for key in row if key not in columns]
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(columns)
+        for row in rows:
+            writer.writerow([_cell(row.get(column)) for column in columns])
+
+
+def _json_value(value):
+    if isinstance(value, float) and math.isnan(value):
+        return None
+    return value
+
+
+def summary_document(summaries, provenance: dict) -> dict:
+    return {
+        "cages": [
+            {
+                **{k: _json_value(v) for k, v in s.row().items()},
+                "verdicts": {f"{sep:.10g}": verdict.value for sep, verdict in s.verdicts.items()},
+            }
+            for s in summaries
+        ],
+        "provenance": provenance,
+    }
+
+
+def write_summary(out_dir: Path, summaries, rows: list[dict], provenance: dict, plots: dict) -> None:
+    """Write ``queries.csv``, ``summary.csv``, ``summary.json`` and ``summary.md``.
+
+    Parameters
+    ----------
+    plots : dict
+        cage name -> plot path relative to ``out_dir``.
+    """
+    out_dir = Path(out_dir)
+    write_csv(out_dir / "queries.csv", rows, QUERY_COLUMNS)
+    write_csv(out_dir / "summary.csv", [s.row() for s in summaries])
+    (out_dir / "summary.json").write_text(json.dumps(summary_document(summaries, provenance), indent=2) + "\n")
+    (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots))
+
+
+def _md(value) -> str:
+    text = _cell(value)
+    return text if text else "—"
+
+
+def markdown(summaries, provenance: dict, plots: dict) -> str:
+    lines = [
+        f"# Escape distances: {provenance.get('config', '')}",
+        "",
+        "`escape_min` is the smallest separation with a *certified* escape. `caged_max` is the largest separation "
+        "below it where no escape was found within the budget: evidence, not proof. `—` means the value does not exist.",
+        "",
+        "| cage | object | type | units | contact_separation | caged_max | escape_min | monotone | queries | time_s |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for s in summaries:
+        lines.append(
+            f"| {s.cage} | {s.object} | {s.type} | {s.units} | {_md(s.contact_separation)} | {_md(s.caged_max)} | "
+            f"{_md(s.escape_min)} | {'yes' if s.monotone else 'no'} | {s.queries} | {s.time_s:.2f} |"
+        )
+    for s in summaries:
+        lines += [
+            "",
+            f"## {s.cage}",
+            "",
+            f"Budget per query: planners {', '.join(s.planners)} (cycled over {s.trials} trials), "
+            f"{s.time_limit:g} s each; search `{s.search}`; planning margin ε = {s.margin:.3g} {s.units} "
+            f"(biases `escape_min` up by at most about 2ε); final resolution {s.resolution:.3g} {s.units}.",
+        ]
+        if s.analytic:
+            lines.append("")
+            lines.append("Analytic reference: " + ", ".join(f"`{k}` = {_md(v)}" for k, v in s.analytic.items()))
+        lines += ["", "| separation | verdict |", "|---|---|"]
+        lines += [f"| {sep:.6g} | {verdict.value} |" for sep, verdict in s.verdicts.items()]
+        if s.cage in plots:
+            lines += ["", f"![{s.cage}]({plots[s.cage]})"]
+    lines.append("")
+    return "\n".join(lines)

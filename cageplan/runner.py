@@ -1,0 +1,296 @@
+"""Batch runner: queries in a process pool, checkpointed row by row.
+
+Every query runs in a process of its own, forked from a clean fork server:
+OMPL's RNG can only be seeded before it first samples, so a fresh process
+per query is what makes ``seed`` reproducible whatever ran before it
+(DESIGN §10). Rows are appended to ``queries.jsonl`` as they finish, and
+``--resume`` skips the keys already there.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import multiprocessing
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .query import QuerySettings, Verdict, run_query
+from .search import make_search, separation_verdict, summarize
+
+log = logging.getLogger(__name__)
+
+ROWS_FILE = "queries.jsonl"
+
+
+@dataclass(frozen=True)
+class QueryJob:
+    """One query to run: everything a worker needs, picklable.
+
+    Attributes
+    ----------
+    cage, object : str
+    separation : float
+    trial, seed : int
+    config_hash : str
+    scene : Scene
+    settings : QuerySettings
+    """
+
+    cage: str
+    object: str
+    separation: float
+    trial: int
+    seed: int
+    config_hash: str
+    scene: object
+    settings: QuerySettings
+
+    @property
+    def key(self) -> tuple:
+        return row_key(self.cage, self.separation, self.trial, self.seed, self.config_hash)
+
+
+def row_key(cage: str, separation: float, trial: int, seed: int, config_hash: str) -> tuple:
+    return (cage, f"{float(separation):.12g}", int(trial), int(seed), config_hash)
+
+
+def jobs_for(cage, separation: float) -> list[QueryJob]:
+    """The ``trials`` seeded queries of one cage at one separation."""
+    scene = cage.family.scene(separation)
+    jobs = []
+    for trial in range(cage.planner.trials):
+        seed = cage.planner.seed + trial
+        settings = QuerySettings(
+            planner=cage.planner.names[trial % len(cage.planner.names)],
+            time_limit=cage.planner.time_limit,
+            seed=seed,
+            resolution=cage.planner.resolution,
+            contact=cage.tolerances.contact,
+            margin=cage.tolerances.margin,
+            clearance_floor=cage.tolerances.clearance_floor,
+        )
+        jobs.append(QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings))
+    return jobs
+
+
+def execute(job: QueryJob) -> dict:
+    """Run one job and return its row (runs inside a worker process)."""
+    from .escape import seed_process
+
+    seed_process(job.seed)
+    result = run_query(job.scene, job.settings)
+    return {
+        "cage": job.cage,
+        "object": job.object,
+        "separation": job.separation,
+        "trial": job.trial,
+        "seed": job.seed,
+        "planner": result.planner,
+        "verdict": result.verdict.value,
+        "time_s": round(result.time_s, 6),
+        "states_checked": result.states_checked,
+        "attempts": result.attempts,
+        "tunnels_caught": result.tunnels_caught,
+        "resolution": result.resolution,
+        "margin": result.margin,
+        "contact_tolerance": result.contact_tolerance,
+        "start_lift": result.start_lift,
+        "min_clearance": None if result.min_clearance != result.min_clearance else result.min_clearance,
+        "path_states": len(result.path),
+        "path_length": result.path_length,
+        "invalid_pairs": ";".join(result.invalid_pairs),
+        "message": result.message,
+        "config_hash": job.config_hash,
+    }
+
+
+def _execute_in_worker(job: QueryJob) -> dict:
+    try:
+        return execute(job)
+    except Exception as exc:  # a crash in one query must not lose the batch
+        log.exception("query failed")
+        raise RuntimeError(f"query {job.cage} s={job.separation} trial={job.trial} failed: {exc}") from None
+
+
+def read_rows(path: Path) -> list[dict]:
+    """Rows of a checkpoint file; a truncated last line (a crash mid-write) is dropped."""
+    rows = []
+    if not path.is_file():
+        return rows
+    for line in path.read_text().splitlines():
+        if not line.strip():
+            continue
+        try:
+            rows.append(json.loads(line))
+        except json.JSONDecodeError:
+            log.warning("%s: dropping an incomplete line", path)
+    return rows
+
+
+class Progress:
+    """Progress of a batch on a text stream (one updating line on a terminal)."""
+
+    def __init__(self, stream, total_hint: int):
+        self.stream = stream
+        self.done = 0
+        self.total = total_hint
+        self.began = time.perf_counter()
+        self.tty = bool(stream is not None and hasattr(stream, "isatty") and stream.isatty())
+
+    def add_total(self, count: int) -> None:
+        self.total += count
+
+    def update(self, row: dict, reused: bool = False) -> None:
+        self.done += 1
+        if self.stream is None:
+            return
+        elapsed = time.perf_counter() - self.began
+        text = (
+            f"[{self.done}/{self.total} {elapsed:6.1f}s] {row['cage']} s={row['separation']:.6g} "
+            f"trial {row['trial']} {row['planner']}: {row['verdict']}"
+            + (" (resumed)" if reused else f" ({float(row['time_s']):.2f} s)")
+        )
+        if self.tty:
+            self.stream.write("\r\x1b[K" + text)
+        else:
+            self.stream.write(text + "\n")
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.tty and self.stream is not None:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+class Runner:
+    """Runs every cage of a config.
+
+    Parameters
+    ----------
+    config : Config
+    out_dir : Path
+    workers : int
+    resume : bool
+        Reuse rows of ``queries.jsonl`` whose keys match.
+    progress : text stream or None
+    """
+
+    def __init__(self, config, out_dir: Path, workers: int = 1, resume: bool = False, progress=None):
+        self.config = config
+        self.out_dir = Path(out_dir)
+        self.workers = max(1, int(workers))
+        self.resume = resume
+        self.progress_stream = progress
+
+    def run(self) -> tuple[list, list[dict]]:
+        """Run the batch.
+
+        Returns
+        -------
+        summaries : list of CageSummary
+        rows : list of dict
+        """
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        rows_path = self.out_dir / ROWS_FILE
+        done: dict[tuple, dict] = {}
+        if self.resume:
+            for row in read_rows(rows_path):
+                done[row_key(row["cage"], row["separation"], row["trial"], row["seed"], row["config_hash"])] = row
+            log.info("resuming: %d finished queries found in %s", len(done), rows_path)
+        else:
+            rows_path.write_text("")
+        searches = {cage.name: make_search(cage) for cage in self.config.cages}
+        cages = {cage.name: cage for cage in self.config.cages}
+        collected: dict[str, list[dict]] = {name: [] for name in cages}
+        progress = Progress(self.progress_stream, 0)
+        self.reused = 0
+        with open(rows_path, "a") as sink, _Pool(self.workers) as pool:
+            while True:
+                jobs = [
+                    job
+                    for name, search in searches.items()
+                    for separation in search.next_separations()
+                    for job in jobs_for(cages[name], separation)
+                ]
+                if not jobs:
+                    break
+                progress.add_total(len(jobs))
+                batch: dict[tuple, dict] = {}
+                todo = []
+                for job in jobs:
+                    if job.key in done:
+                        batch[job.key] = done[job.key]
+                        self.reused += 1
+                        progress.update(done[job.key], reused=True)
+                    else:
+                        todo.append(job)
+                for row in pool.map_unordered(todo):
+                    sink.write(json.dumps(row) + "\n")
+                    sink.flush()
+                    batch[row_key(row["cage"], row["separation"], row["trial"], row["seed"], row["config_hash"])] = row
+                    progress.update(row)
+                for job in jobs:
+                    collected[job.cage].append(batch[job.key])
+                by_cage: dict[tuple, list] = {}
+                for job in jobs:
+                    by_cage.setdefault((job.cage, job.separation), []).append(Verdict(batch[job.key]["verdict"]))
+                for (name, separation), verdicts in by_cage.items():
+                    searches[name].record(separation, separation_verdict(verdicts))
+        progress.close()
+        order = {cage.name: i for i, cage in enumerate(self.config.cages)}
+        rows = sorted(
+            (row for name in cages for row in collected[name]),
+            key=lambda r: (order[r["cage"]], float(r["separation"]), int(r["trial"])),
+        )
+        summaries = [summarize(cage, self.config.units, collected[cage.name]) for cage in self.config.cages]
+        return summaries, rows
+
+
+class _Pool:
+    """A pool whose every task gets a fresh process forked from a clean server."""
+
+    def __init__(self, workers: int):
+        self.workers = workers
+        self._pool = None
+
+    def __enter__(self):
+        return self
+
+    def map_unordered(self, jobs):
+        if not jobs:
+            return iter(())
+        if self._pool is None:
+            context = multiprocessing.get_context("forkserver")
+            context.set_forkserver_preload(["cageplan.runner", "cageplan.escape", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"])
+            self._pool = context.Pool(self.workers, maxtasksperchild=1)
+        return self._pool.imap_unordered(_execute_in_worker, jobs)
+
+    def __exit__(self, *exc):
+        if self._pool is not None:
+            if exc[0] is None:
+                self._pool.close()
+            else:
+                self._pool.terminate()
+            self._pool.join()
+        return False
+
+
+def default_workers() -> int:
+    return max(1, min(os.cpu_count() or 1, 2))
+
+
+def python_environment() -> dict:
+    """Versions of the packages that determine results, for provenance."""
+    from importlib import metadata
+
+    versions = {"python": sys.version.split()[0]}
+    for package in ("cageplan", "ompl", "python-fcl", "trimesh", "numpy", "coacd", "pyyaml", "matplotlib"):
+        try:
+            versions[package] = metadata.version(package)
+        except metadata.PackageNotFoundError:
+            versions[package] = None
+    return versions

@@ -1,0 +1,196 @@
+"""Separation search (sweep and bisection) and per-cage summaries.
+
+The searches are small state machines: the runner asks each for the next
+separations to evaluate, runs ``trials`` queries at each, and feeds the
+per-separation verdicts back. That keeps the search independent of how and
+where queries run.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+from .query import Verdict
+
+log = logging.getLogger(__name__)
+
+#: Precedence when trials of one separation disagree: one certified escape decides.
+_PRECEDENCE = (Verdict.ESCAPED, Verdict.INVALID_START, Verdict.UNCERTIFIED, Verdict.NO_ESCAPE_FOUND)
+
+
+def separation_verdict(verdicts) -> Verdict:
+    """The verdict of one separation from its trials' verdicts."""
+    verdicts = set(verdicts)
+    for verdict in _PRECEDENCE:
+        if verdict in verdicts:
+            return verdict
+    raise ValueError("no trials to aggregate")
+
+
+class SweepSearch:
+    """Evaluate every separation."""
+
+    def __init__(self, values):
+        self.values = tuple(values)
+        self._asked = False
+        self.verdicts: dict[float, Verdict] = {}
+
+    def next_separations(self) -> list[float]:
+        if self._asked:
+            return []
+        self._asked = True
+        return list(self.values)
+
+    def record(self, separation: float, verdict: Verdict) -> None:
+        self.verdicts[separation] = verdict
+
+
+class BisectSearch:
+    """Bracket the caged/escaped transition and halve it down to ``tolerance``.
+
+    Assumes that a larger separation means an easier escape; the summary's
+    ``monotone`` flag tells when the evaluated points contradict that.
+    """
+
+    def __init__(self, low: float, high: float, tolerance: float):
+        self.low, self.high, self.tolerance = float(low), float(high), float(tolerance)
+        self.verdicts: dict[float, Verdict] = {}
+        self._pending: list[float] = [self.low, self.high]
+
+    def next_separations(self) -> list[float]:
+        if self._pending:
+            return [s for s in self._pending if s not in self.verdicts]
+        caged = self.verdicts.get(self.low) is Verdict.NO_ESCAPE_FOUND
+        escaped = self.verdicts.get(self.high) is Verdict.ESCAPED
+        if not (caged and escaped) or self.high - self.low <= self.tolerance:
+            return []
+        middle = round(0.5 * (self.low + self.high), 12)
+        self._pending = [middle]
+        return [middle]
+
+    def record(self, separation: float, verdict: Verdict) -> None:
+        self.verdicts[separation] = verdict
+        if separation in self._pending:
+            self._pending.remove(separation)
+        if separation not in (self.low, self.high) and self.low < separation < self.high:
+            if verdict is Verdict.ESCAPED:
+                self.high = separation
+            elif verdict is Verdict.NO_ESCAPE_FOUND:
+                self.low = separation
+            else:  # invalid or uncertified: cannot bracket further
+                self.tolerance = float("inf")
+
+
+def make_search(cage):
+    """The search object for a :class:`~cageplan.config.CageSpec`."""
+    if cage.search == "bisect":
+        return BisectSearch(cage.separation.low, cage.separation.high, cage.separation.tolerance)
+    return SweepSearch(cage.separation.values)
+
+
+@dataclass(frozen=True)
+class CageSummary:
+    """Escape distances of one cage family.
+
+    Attributes
+    ----------
+    escape_min : float or None
+        Smallest separation with a certified escape.
+    caged_max : float or None
+        Largest separation below ``escape_min`` where every trial found no
+        escape (evidence within the budget, not proof).
+    monotone : bool
+        False when some separation above an escaped one found no escape.
+    verdicts : dict float -> Verdict
+    """
+
+    cage: str
+    object: str
+    type: str
+    units: str
+    contact_separation: float | None
+    caged_max: float | None
+    escape_min: float | None
+    queries: int
+    time_s: float
+    monotone: bool
+    search: str
+    verdicts: dict
+    planners: tuple
+    trials: int
+    time_limit: float
+    margin: float
+    resolution: float
+    analytic: dict
+
+    def row(self) -> dict:
+        """Flat row for ``summary.csv`` (DESIGN §8 columns first)."""
+        row = {
+            "cage": self.cage,
+            "object": self.object,
+            "type": self.type,
+            "units": self.units,
+            "contact_separation": self.contact_separation,
+            "caged_max": self.caged_max,
+            "escape_min": self.escape_min,
+            "queries": self.queries,
+            "time_s": round(self.time_s, 3),
+            "monotone": self.monotone,
+            "search": self.search,
+            "separations": len(self.verdicts),
+            "planners": "+".join(self.planners),
+            "trials": self.trials,
+            "time_limit": self.time_limit,
+            "margin": self.margin,
+            "resolution": self.resolution,
+        }
+        row.update(self.analytic)
+        return row
+
+
+def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
+    """Summarize one cage's query rows.
+
+    Parameters
+    ----------
+    cage : CageSpec
+    units : str
+    rows : list of dict
+        Query rows (see :mod:`cageplan.runner`) of this cage.
+    """
+    by_separation: dict[float, list[Verdict]] = {}
+    for row in rows:
+        by_separation.setdefault(float(row["separation"]), []).append(Verdict(row["verdict"]))
+    verdicts = {s: separation_verdict(v) for s, v in sorted(by_separation.items())}
+    escaped = [s for s, v in verdicts.items() if v is Verdict.ESCAPED]
+    escape_min = min(escaped) if escaped else None
+    caged = [
+        s for s, v in verdicts.items() if v is Verdict.NO_ESCAPE_FOUND and (escape_min is None or s < escape_min)
+    ]
+    caged_max = max(caged) if caged else None
+    monotone = not any(
+        v is Verdict.NO_ESCAPE_FOUND and escape_min is not None and s > escape_min for s, v in verdicts.items()
+    )
+    margins = [float(r["margin"]) for r in rows if r.get("margin") is not None]
+    resolutions = [float(r["resolution"]) for r in rows if r.get("resolution") is not None]
+    return CageSummary(
+        cage=cage.name,
+        object=cage.object,
+        type=cage.type,
+        units=units,
+        contact_separation=cage.family.contact_separation,
+        caged_max=caged_max,
+        escape_min=escape_min,
+        queries=len(rows),
+        time_s=float(sum(float(r["time_s"]) for r in rows)),
+        monotone=monotone,
+        search=cage.search,
+        verdicts=verdicts,
+        planners=tuple(cage.planner.names),
+        trials=cage.planner.trials,
+        time_limit=cage.planner.time_limit,
+        margin=max(margins) if margins else 0.0,
+        resolution=min(resolutions) if resolutions else float("nan"),
+        analytic=dict(cage.family.analytic),
+    )
