@@ -23,7 +23,10 @@ from .planners import PLANNERS, make_planner
 log = logging.getLogger(__name__)
 
 #: Goal samples are drawn in batches so the Python goal sampler stays cheap.
-GOAL_BATCH = 2048
+GOAL_BATCH = 512
+#: Goal samples a planner may take. BIT* draws all of them in setup(), so
+#: this must stay finite; bidirectional trees need only a few valid ones.
+MAX_GOAL_SAMPLES = 512
 
 
 class PlanStatus(enum.Enum):
@@ -144,6 +147,37 @@ def motion_fraction(problem: EscapeProblem) -> float:
     return problem.resolution / (problem.length_scale * (diagonal + math.pi))
 
 
+def space_information(problem: EscapeProblem, counter=None):
+    """OMPL SpaceInformation of an escape problem, its validity checker counting into ``counter[0]``."""
+    from ompl import base as ob
+
+    L = problem.length_scale
+    si = ob.SpaceInformation(_space(problem))
+    counter = counter if counter is not None else [0]
+    is_valid = problem.is_valid
+
+    def validity(state) -> bool:
+        counter[0] += 1
+        r = state.rotation()
+        # bool(): a numpy bool returned to the bindings raises std::bad_cast in solve().
+        return bool(is_valid((state.getX() * L, state.getY() * L, state.getZ() * L), (r.w, r.x, r.y, r.z)))
+
+    si.setStateValidityChecker(validity)
+    si.setStateValidityCheckingResolution(motion_fraction(problem))
+    si.setup()
+    return si
+
+
+def to_state(si, values, length_scale: float):
+    """An OMPL SE3 state from ``(x, y, z, qw, qx, qy, qz)`` in world units."""
+    state = si.allocState()
+    x, y, z, qw, qx, qy, qz = values
+    state.setXYZ(x / length_scale, y / length_scale, z / length_scale)
+    rotation = state.rotation()
+    rotation.w, rotation.x, rotation.y, rotation.z = qw, qx, qy, qz
+    return state
+
+
 def plan_escape(problem: EscapeProblem, planner: str, time_limit: float, rng: np.random.Generator) -> PlanOutcome:
     """Run one planner on an escape problem.
 
@@ -166,25 +200,9 @@ def plan_escape(problem: EscapeProblem, planner: str, time_limit: float, rng: np
     from ompl import base as ob
 
     L = problem.length_scale
-    space = _space(problem)
-    si = ob.SpaceInformation(space)
     counter = [0]
-    is_valid = problem.is_valid
-
-    def validity(state) -> bool:
-        counter[0] += 1
-        r = state.rotation()
-        return is_valid((state.getX() * L, state.getY() * L, state.getZ() * L), (r.w, r.x, r.y, r.z))
-
-    si.setStateValidityChecker(validity)
-    si.setStateValidityCheckingResolution(motion_fraction(problem))
-    si.setup()
-
-    start = si.allocState()
-    x, y, z, qw, qx, qy, qz = problem.start
-    start.setXYZ(x / L, y / L, z / L)
-    rotation = start.rotation()
-    rotation.w, rotation.x, rotation.y, rotation.z = qw, qx, qy, qz
+    si = space_information(problem, counter)
+    start = to_state(si, problem.start, L)
 
     pdef = ob.ProblemDefinition(si)
     pdef.addStartState(start)
@@ -267,7 +285,7 @@ def _goal_region_class():
             r.w, r.x, r.y, r.z = qw, qx, qy, qz
 
         def maxSampleCount(self) -> int:
-            return 1 << 30
+            return MAX_GOAL_SAMPLES
 
         def couldSample(self) -> bool:
             return True

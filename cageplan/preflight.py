@@ -25,8 +25,8 @@ def preflight_problems(config) -> list[str]:
         for separation in values:
             scene = cage.family.scene(separation)
             tolerances = resolve_tolerances(scene, settings)
-            world = CollisionWorld(scene, margin=tolerances["margin"])
-            start = check_start(world, scene.object.name, tolerances["contact_tolerance"] + tolerances["margin"])
+            world = CollisionWorld(scene, contact=tolerances["contact_tolerance"], margin=tolerances["margin"])
+            start = check_start(world, scene.object.name)
             if start.ok:
                 break
             messages.append(start.message)

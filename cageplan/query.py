@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import enum
-import itertools
 import logging
 import time
 from dataclasses import dataclass, field
@@ -64,7 +63,11 @@ class EscapeResult:
     ----------
     verdict : Verdict
     time_s : float
-        Wall time of the query (planning plus certification).
+        Wall time of the query (start check, planning and certification).
+    plan_time_s : float
+        Time inside the planners; bounded by the time limit.
+    certify_time_s : float
+        Time spent certifying paths (on top of the planning budget).
     states_checked : int
         Validity checks made by the planner(s).
     planner : str
@@ -77,8 +80,6 @@ class EscapeResult:
         The final motion-checking resolution (length).
     margin, contact_tolerance, clearance_floor : float
         Tolerances used, in scene units.
-    start_lift : float
-        Distance the start was moved to resolve contact (<= contact tolerance).
     invalid_pairs : tuple of str
         For ``INVALID_START``: the bodies the object penetrates or is enclosed by.
     path : (n, 7) float
@@ -93,13 +94,14 @@ class EscapeResult:
     states_checked: int
     planner: str
     seed: int
+    plan_time_s: float = 0.0
+    certify_time_s: float = 0.0
     attempts: int = 0
     tunnels_caught: int = 0
     resolution: float = float("nan")
     margin: float = 0.0
     contact_tolerance: float = 0.0
     clearance_floor: float = 0.0
-    start_lift: float = 0.0
     invalid_pairs: tuple = ()
     path: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)), repr=False)
     min_clearance: float = float("nan")
@@ -112,88 +114,50 @@ class EscapeResult:
         return float(np.linalg.norm(np.diff(self.path[:, :3], axis=0), axis=1).sum())
 
 
-def _lift_directions() -> np.ndarray:
-    """Unit directions tried to resolve start contact, straight up first."""
-    grid = [d for d in itertools.product((-1, 0, 1), repeat=3) if any(d)]
-    grid.sort(key=lambda d: (-d[2], sum(abs(v) for v in d)))
-    directions = np.array(grid, dtype=np.float64)
-    return directions / np.linalg.norm(directions, axis=1, keepdims=True)
-
-
-LIFT_DIRECTIONS = _lift_directions()
-
-
-def resolve_start(world: CollisionWorld, position, quat, max_lift: float) -> tuple[np.ndarray | None, float]:
-    """A start the planner accepts, within ``max_lift`` of the given one.
-
-    Touching is not penetrating: an object resting on a table is in contact,
-    and the margin-inflated planning shape then overlaps the table. Moving
-    the object by a distance within the contact tolerance resolves that.
-
-    Returns
-    -------
-    position : (3,) float or None
-        ``None`` when no such start exists.
-    lift : float
-    """
-    position = np.asarray(position, dtype=np.float64)
-    if world.is_free(position, quat):
-        return position, 0.0
-    for magnitude in (0.25 * max_lift, 0.5 * max_lift, max_lift):
-        best, best_clearance = None, -np.inf
-        for direction in LIFT_DIRECTIONS:
-            candidate = position + magnitude * direction
-            if world.is_free(candidate, quat):
-                c = world.clearance(candidate, quat)
-                if c > best_clearance:
-                    best, best_clearance = candidate, c
-        if best is not None:
-            return best, float(magnitude)
-    return None, 0.0
-
-
 @dataclass(frozen=True)
 class StartCheck:
-    """Whether the start pose is usable, and how contact was resolved.
+    """Whether the start pose is usable.
 
     Attributes
     ----------
     ok : bool
     position : (3,) float
-        The (possibly lifted) start position.
     quat : (4,) float
-    lift : float
     pairs : tuple of str
-        Bodies penetrated or enclosing the object when not ``ok``.
+        Bodies penetrated (deeper than the contact tolerance) or enclosing
+        the object, when not ``ok``.
     message : str
     """
 
     ok: bool
     position: np.ndarray
     quat: np.ndarray
-    lift: float = 0.0
     pairs: tuple = ()
     message: str = ""
 
 
-def check_start(world: CollisionWorld, object_name: str, max_lift: float) -> StartCheck:
+def check_start(world: CollisionWorld, object_name: str) -> StartCheck:
     """Check the object's start pose in ``world``.
 
-    Touching within ``max_lift`` is resolved by a lift; a real penetration or
-    an enclosure (mesh inside mesh) is reported with the bodies involved.
+    Touching is not penetrating: contact within the world's tolerance ``δ``
+    is a valid start. A deeper penetration, or an enclosure (mesh inside
+    mesh, which FCL surfaces cannot see), is reported with the bodies.
     """
     pose = world.scene.object.pose
     position, quat = pose[:3, 3].copy(), matrix_to_quat(pose[:3, :3])
     enclosed = world.contained_in(position, quat)
-    lifted, lift = resolve_start(world, position, quat, max_lift)
-    if not enclosed and lifted is not None:
-        return StartCheck(True, lifted, quat, lift)
-    pairs = tuple(enclosed) or tuple(world.colliding(position, quat))
-    if not pairs:  # only the inflated planning shape collides: name the nearest bodies
-        pairs = tuple(c.body for c in world.contacts(position, quat) if c.distance < max_lift)
-    what = "is enclosed by" if enclosed else "penetrates"
-    message = f"object {object_name!r} {what} " + ", ".join(repr(p) for p in pairs) + " at the start pose"
-    return StartCheck(False, position, quat, 0.0, pairs, message)
+    if not enclosed and world.is_free(position, quat):
+        return StartCheck(True, position, quat)
+    pairs = tuple(enclosed) or tuple(world.colliding(position, quat)) or tuple(world.colliding(position, quat, True))
+    if enclosed:
+        message = f"object {object_name!r} is enclosed by " + ", ".join(repr(p) for p in pairs) + " at the start pose"
+    else:
+        message = (
+            f"object {object_name!r} penetrates "
+            + ", ".join(repr(p) for p in pairs)
+            + f" at the start pose (deeper than the contact tolerance {world.contact:.3g})"
+        )
+    return StartCheck(False, position, quat, pairs, message)
 
 
 def resolve_tolerances(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DEFAULT_TOLERANCES) -> dict:
@@ -203,6 +167,8 @@ def resolve_tolerances(scene: Scene, settings: QuerySettings, tolerances: Tolera
     contact = settings.contact if settings.contact is not None else tolerances.contact * L
     floor = settings.clearance_floor if settings.clearance_floor is not None else tolerances.clearance_floor * L
     floor = min(floor, 0.5 * margin) if margin > 0 else floor
+    if margin >= contact > 0:
+        margin = 0.5 * contact  # a touching start must stay valid for the planner
     resolution = settings.resolution or tolerances.resolution * scene.thinnest_feature()
     return dict(margin=margin, contact_tolerance=contact, clearance_floor=floor, resolution=resolution)
 
@@ -226,10 +192,10 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
     common = dict(planner=settings.planner, seed=settings.seed, **resolve_tolerances(scene, settings, tolerances))
     margin, contact = common["margin"], common["contact_tolerance"]
     floor, resolution = common["clearance_floor"], common["resolution"]
-    world = CollisionWorld(scene, margin=margin)
+    world = CollisionWorld(scene, contact=contact, margin=margin)
 
     # -- start validity: penetration, containment, contact ------------------
-    start = check_start(world, scene.object.name, contact + margin)
+    start = check_start(world, scene.object.name)
     if not start.ok:
         return EscapeResult(
             Verdict.INVALID_START,
@@ -239,17 +205,16 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             message=start.message,
             **common,
         )
-    lifted, lift = start.position, start.lift
-    start_quat = start.quat
 
     # -- plan, certify, refine ----------------------------------------------
     center, effector_radius = scene.effector_sphere()
     goal_radius = effector_radius + L * (1.0 + tolerances.goal_margin)
     rng = np.random.default_rng(settings.seed)
     checks, attempts, tunnels = 0, 0, 0
-    start_state = np.concatenate([lifted, start_quat])
+    plan_time = certify_time = 0.0
+    start_state = np.concatenate([start.position, start.quat])
     while attempts <= MAX_REFINEMENTS:
-        remaining = settings.time_limit - (time.perf_counter() - began)
+        remaining = settings.time_limit - plan_time
         if remaining <= 0:
             break
         problem = EscapeProblem(
@@ -263,18 +228,22 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         outcome = plan_escape(problem, settings.planner, remaining, rng)
         attempts += 1
         checks += outcome.checks
+        plan_time += outcome.time_s
         if outcome.status is not PlanStatus.EXACT:
             break
+        certify_began = time.perf_counter()
         certificate = certify_path(outcome.path, world.clearance, L, floor, tolerances.max_certify_steps)
+        certify_time += time.perf_counter() - certify_began
         if certificate.certified:
             common["resolution"] = resolution
             return EscapeResult(
                 Verdict.ESCAPED,
                 time.perf_counter() - began,
                 checks,
+                plan_time_s=plan_time,
+                certify_time_s=certify_time,
                 attempts=attempts,
                 tunnels_caught=tunnels,
-                start_lift=lift,
                 path=outcome.path,
                 min_clearance=certificate.min_clearance,
                 message=f"certified in {certificate.steps} clearance steps",
@@ -295,9 +264,10 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         verdict,
         time.perf_counter() - began,
         checks,
+        plan_time_s=plan_time,
+        certify_time_s=certify_time,
         attempts=attempts,
         tunnels_caught=tunnels,
-        start_lift=lift,
         message=message,
         **common,
     )

@@ -17,17 +17,19 @@ class Tolerances:
     Attributes
     ----------
     contact : float
-        A start pose that touches or penetrates a body by at most
-        ``contact * L`` is *in contact*, not in collision: the query lifts
-        the object off by at most this much before planning, and reports
-        the lift.
+        Contact tolerance ``δ``: bodies may touch and overlap by up to
+        ``contact * L``. Geometry is checked as the object *eroded* by ``δ``,
+        so an object resting on a table or squeezed between two effectors
+        is a valid start. Escapes are certified for the eroded object: they
+        may pass gaps up to ``2 δ`` narrower than the object (reported).
     margin : float
-        Safety margin ``ε`` while planning: the object is inflated by
-        ``margin * L``, so that certified paths keep clearance. It biases
-        ``escape_min`` upwards by at most about ``2 ε`` and is reported.
+        Planning margin ``ε < δ``: the planner checks the object eroded by
+        only ``δ - ε``, so that its paths keep about ``ε`` of clearance when
+        certified. Paths the planner finds therefore need gaps about
+        ``2 (δ - ε)`` narrower than the object.
     clearance_floor : float
-        Certification rejects a path whose clearance to any body falls
-        below ``clearance_floor * L`` somewhere along it.
+        Certification rejects a path whose eroded object comes closer than
+        ``clearance_floor * L`` to any body somewhere along it.
     resolution : float
         Default motion-checking resolution, as a fraction of the thinnest
         feature of the scene (not of ``L``).
@@ -39,7 +41,7 @@ class Tolerances:
         reported as uncertified.
     """
 
-    contact: float = 2e-3
+    contact: float = 1e-3
     margin: float = 5e-4
     clearance_floor: float = 5e-5
     resolution: float = 0.25

@@ -1,8 +1,13 @@
 """Collision world: a Scene turned into FCL objects, built once.
 
-The object is the only moving body. Two versions of it are kept: the true
-shape (for certification and start checks) and the shape inflated by the
-planning margin ``ε`` (for the planner's validity checks), see DESIGN §5.
+The object is the only moving body. Two versions of it are kept (see
+:class:`~cageplan.tolerances.Tolerances`):
+
+- the *certified* shape, the object eroded by the contact tolerance ``δ``:
+  touching within ``δ`` is contact, not collision. Start checks and
+  certification use it.
+- the *planning* shape, eroded by only ``δ - ε``: the planner's paths then
+  keep about ``ε`` of clearance from the certified shape (DESIGN §5).
 """
 
 from __future__ import annotations
@@ -84,15 +89,18 @@ class CollisionWorld:
     Parameters
     ----------
     scene : Scene
+    contact : float
+        Contact tolerance ``δ``, in scene units.
     margin : float
-        Planning inflation ``ε`` of the object, in scene units.
+        Planning margin ``ε`` (< ``δ`` for touching starts to be valid).
     """
 
-    def __init__(self, scene: Scene, margin: float = 0.0):
+    def __init__(self, scene: Scene, contact: float = 0.0, margin: float = 0.0):
         import fcl
 
         self._fcl = fcl
         self.scene = scene
+        self.contact = float(contact)
         self.margin = float(margin)
         self.names: list[str] = []
         self._obstacles: list = []  # (name index, CollisionObject)
@@ -101,19 +109,20 @@ class CollisionWorld:
             transform = _fcl_transform(body.pose)
             for geometry in fcl_geometries(body.shape):
                 self._obstacles.append((index, fcl.CollisionObject(geometry, transform)))
-        self._object = [fcl.CollisionObject(g, fcl.Transform()) for g in fcl_geometries(scene.object.shape)]
-        inflated = scene.object.shape.inflated(self.margin) if self.margin > 0 else scene.object.shape
-        self._planning_object = (
-            self._object
-            if inflated is scene.object.shape
-            else [fcl.CollisionObject(g, fcl.Transform()) for g in fcl_geometries(inflated)]
-        )
+        certified = scene.object.shape.offset(-self.contact)
+        planning = scene.object.shape.offset(self.margin - self.contact)
+        self._object = [fcl.CollisionObject(g, fcl.Transform()) for g in fcl_geometries(certified)]
+        self._planning_object = [fcl.CollisionObject(g, fcl.Transform()) for g in fcl_geometries(planning)]
         self._surface_object = scene.object.shape.kind in SURFACE_KINDS
         self._position = np.zeros(3)
         self._quat = np.array([1.0, 0.0, 0.0, 0.0])
         self._request = fcl.CollisionRequest()
         self._result = fcl.CollisionResult()
         self._distance_request = fcl.DistanceRequest(enable_signed_distance=True)
+        # Unsigned distances: python-fcl's signed (GJK/EPA) distance overshoots
+        # a sphere-box gap by ~2e-6 here, the unsigned one is exact. A lower
+        # bound is what conservative advancement needs; depth is not.
+        self._clearance_request = fcl.DistanceRequest(enable_signed_distance=False)
         self.checks = 0
 
     # -- posing ----------------------------------------------------------------
@@ -127,7 +136,7 @@ class CollisionWorld:
 
     # -- checks ------------------------------------------------------------------
     def is_free(self, position, quat) -> bool:
-        """Planning check: the margin-inflated object touches nothing.
+        """Planning check: the planning shape touches nothing.
 
         Parameters
         ----------
@@ -145,23 +154,20 @@ class CollisionWorld:
                     return False
         return True
 
-    def is_free_exact(self, position, quat) -> bool:
-        """The true object touches nothing."""
-        return not self.colliding(position, quat)
-
-    def colliding(self, position, quat) -> list[str]:
-        """Names of the obstacles the true object collides with at this pose."""
-        self._place(self._object, position, quat)
+    def colliding(self, position, quat, planning: bool = False) -> list[str]:
+        """Names of the obstacles the certified (or planning) shape collides with at this pose."""
+        objects = self._planning_object if planning else self._object
+        self._place(objects, position, quat)
         hits = []
         for index, obstacle in self._obstacles:
-            for obj in self._object:
+            for obj in objects:
                 if self._fcl.collide(obj, obstacle, self._request, self._fcl.CollisionResult()):
                     hits.append(self.names[index])
                     break
         return sorted(set(hits), key=hits.index)
 
     def contacts(self, position, quat) -> list[Contact]:
-        """Signed distance of the true object to each obstacle, nearest first."""
+        """Signed distance of the certified shape to each obstacle, nearest first."""
         self._place(self._object, position, quat)
         nearest: dict[int, float] = {}
         for index, obstacle in self._obstacles:
@@ -171,10 +177,10 @@ class CollisionWorld:
         return sorted((Contact(self.names[i], float(d)) for i, d in nearest.items()), key=lambda c: c.distance)
 
     def clearance(self, position, quat) -> float:
-        """Smallest signed distance of the true object to any obstacle (<= 0: in contact)."""
+        """Smallest signed distance of the certified shape to any obstacle (<= 0: deeper than δ)."""
         self._place(self._object, position, quat)
         best = np.inf
-        distance, request, result_type = self._fcl.distance, self._distance_request, self._fcl.DistanceResult
+        distance, request, result_type = self._fcl.distance, self._clearance_request, self._fcl.DistanceResult
         for _, obstacle in self._obstacles:
             for obj in self._object:
                 d = distance(obj, obstacle, request, result_type())

@@ -21,5 +21,6 @@ cages:
       - {name: pin4, primitive: {type: cylinder, radius: 5, height: 60}, pose: {position: [0, 0, 30]}, direction: [0, -1, 0]}
       - {name: palm, primitive: {type: box, extents: [200, 200, 10]}, pose: {position: [0, 0, 65]}}
     contact_separation: 25
+    analytic: {escape_threshold: 35.355}   # (2 * 20 + 2 * 5) / sqrt(2)
     separation: {start: 27, stop: 43, step: 2}
     search: sweep

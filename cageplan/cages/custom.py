@@ -8,7 +8,7 @@ import numpy as np
 
 from ..scene import Body, CageFamily, centred_object
 
-keys = ("effectors", "contact_separation")
+keys = ("effectors", "contact_separation", "analytic")
 required = ("effectors",)
 
 
@@ -38,11 +38,21 @@ def build(problems, path, raw, obj, object_pose, environment):
     contact = raw.get("contact_separation")
     if contact is not None:
         contact = problems.number(f"{path}.contact_separation", contact, nonnegative=True)
+    analytic = {}
+    raw_analytic = raw.get("analytic", {})
+    if not isinstance(raw_analytic, dict):
+        problems.add(f"{path}.analytic", f"must be a mapping of name -> number, got {raw_analytic!r}")
+    else:
+        for name, value in raw_analytic.items():
+            number = problems.number(f"{path}.analytic.{name}", value)
+            if number is not None:
+                analytic[str(name)] = number
     if any(b is None for b in bodies):
         return None
     return CustomFamily(
         object=centred_object(obj.name, obj.shape, object_pose),
         environment=tuple(Body(b.name, b.shape, b.pose) for b in environment),
         contact_separation=contact,
+        analytic=analytic,
         bodies=tuple(bodies),
     )

@@ -22,9 +22,12 @@ PRIMITIVE_PARAMS: dict[str, dict[str, int]] = {
     "torus": {"major_radius": 1, "minor_radius": 1},
 }
 
-#: Sections used when a torus (which FCL lacks) is meshed. The tube polygon
-#: circumscribes the true circle, so the mesh contains the exact torus.
-TORUS_SECTIONS = (64, 24)
+#: Sections used when a torus (which FCL lacks) is meshed. Vertices lie on
+#: the exact surface; with tube sections divisible by 4 the mesh's lowest and
+#: highest points are exact, so a torus at z = minor_radius rests exactly on
+#: a table and its vertical thickness is exactly 2 * minor_radius. Between
+#: vertices the mesh is inside the torus by at most r (1 - cos(pi/32)) = 0.5 % r.
+TORUS_SECTIONS = (64, 32)
 
 
 @dataclass(frozen=True)
@@ -189,59 +192,59 @@ class Shape:
         pieces = tuple(ConvexPiece(p.vertices - offset, p.faces) for p in self.pieces)
         return Shape(kind=self.kind, params=self.params, mesh=mesh, pieces=pieces, source=self.source)
 
-    def inflated(self, margin: float) -> "Shape":
-        """A shape that contains this one grown by ``margin`` in every direction.
+    def offset(self, distance: float) -> "Shape":
+        """The shape grown (``distance > 0``) or eroded (``distance < 0``) by ``|distance|``.
 
-        Exact for spheres and capsules, a tight superset for boxes,
-        cylinders and cones; meshes are offset along vertex normals, which is
-        approximate at sharp features. Only planning uses inflated shapes;
-        certification always checks the true shape.
+        The result always *contains* the exact offset set: it is exact for
+        spheres, capsules, boxes, cylinders and tori, and a scaled copy for
+        cones. Meshes are moved along vertex normals, which is approximate at
+        sharp features (certification sees the same approximation; the
+        offsets used are tiny against any feature).
         """
-        if margin <= 0:
+        if distance == 0:
             return self
+        d = float(distance)
         p = dict(self.params)
         if self.kind == "box":
-            return Shape.primitive("box", extents=[e + 2 * margin for e in p["extents"]])
+            return Shape.primitive("box", extents=[e + 2 * d for e in p["extents"]])
         if self.kind == "sphere":
-            return Shape.primitive("sphere", radius=p["radius"] + margin)
+            return Shape.primitive("sphere", radius=p["radius"] + d)
         if self.kind in ("cylinder", "capsule"):
-            height = p["height"] + (2 * margin if self.kind == "cylinder" else 0.0)
-            return Shape.primitive(self.kind, radius=p["radius"] + margin, height=height)
+            height = p["height"] + (2 * d if self.kind == "cylinder" else 0.0)
+            return Shape.primitive(self.kind, radius=p["radius"] + d, height=height)
         if self.kind == "cone":
-            # Grow the cone about its centroid so that every face moves out by >= margin.
+            # Scaling about the centre moves the base out by (k-1) h/2 and the
+            # side by (k-1) h r / (2 slant): choose k so that every face moves by
+            # at least d when growing and by at most |d| when eroding.
             r, h = p["radius"], p["height"]
-            slant = np.hypot(r, h)
-            scale = 1.0 + margin * max(2.0 / h, slant / (r * h) * 2.0)
+            rates = (2.0 / h, 2.0 * np.hypot(r, h) / (h * r))
+            scale = 1.0 + d * (max(rates) if d > 0 else min(rates))
             return Shape.primitive("cone", radius=r * scale, height=h * scale)
         if self.kind == "torus":
-            return Shape.primitive("torus", major_radius=p["major_radius"], minor_radius=p["minor_radius"] + margin)
+            return Shape.primitive("torus", major_radius=p["major_radius"], minor_radius=p["minor_radius"] + d)
         mesh = self.mesh.copy()
-        mesh.vertices = mesh.vertices + margin * mesh.vertex_normals
-        pieces = tuple(
-            ConvexPiece(_grow_convex(piece.vertices, margin), piece.faces) for piece in self.pieces
-        )
-        return Shape(kind=self.kind, mesh=mesh, pieces=pieces, source=self.source + f" (+{margin:g})")
+        mesh.vertices = mesh.vertices + d * mesh.vertex_normals
+        pieces = tuple(ConvexPiece(_offset_convex(piece.vertices, d), piece.faces) for piece in self.pieces)
+        return Shape(kind=self.kind, mesh=mesh, pieces=pieces, source=f"{self.source} ({d:+g})")
 
 
-def _grow_convex(vertices: np.ndarray, margin: float) -> np.ndarray:
-    """Push convex-piece vertices away from the piece's centroid by ``margin``."""
+def _offset_convex(vertices: np.ndarray, distance: float) -> np.ndarray:
+    """Move convex-piece vertices away from (or towards) the piece's centroid."""
     centroid = vertices.mean(axis=0)
     direction = vertices - centroid
     norm = np.linalg.norm(direction, axis=1, keepdims=True)
     norm[norm == 0] = 1.0
-    return vertices + margin * 1.8 * direction / norm
+    return vertices + distance * direction / norm
 
 
 def _torus_mesh(major_radius: float, minor_radius: float):
-    """Torus mesh about local z whose polygons circumscribe the exact torus."""
+    """Torus mesh about local z with its vertices on the exact surface."""
     import trimesh
 
     major_sections, minor_sections = TORUS_SECTIONS
-    # Inflate both radii by the polygon's inradius deficit so that the mesh
-    # contains the exact torus: the threshold tests compare against 2r.
-    tube = minor_radius / np.cos(np.pi / minor_sections)
-    ring_outer = (major_radius + tube) / np.cos(np.pi / major_sections)
-    ring = ring_outer - tube
     return trimesh.creation.torus(
-        major_radius=ring, minor_radius=tube, major_sections=major_sections, minor_sections=minor_sections
+        major_radius=major_radius,
+        minor_radius=minor_radius,
+        major_sections=major_sections,
+        minor_sections=minor_sections,
     )

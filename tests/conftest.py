@@ -1,0 +1,30 @@
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = REPO.parent / "shared"
+SCISSORS_SCAN = SHARED / "objects" / "ycb_scissors" / "scissors.stl"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _seed_ompl():
+    """Seed OMPL once for in-process queries (the runner seeds each query's own process)."""
+    from cageplan.escape import seed_process
+
+    seed_process(12345)
+
+
+@pytest.fixture
+def write_config(tmp_path):
+    """Write a YAML text to tmp_path/name and return its path."""
+
+    def write(text: str, name: str = "config.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(text)
+        return path
+
+    return write

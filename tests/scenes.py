@@ -1,0 +1,79 @@
+"""Analytic test scenes, built directly as Scenes (no config needed)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cageplan.geometry.shapes import Shape
+from cageplan.geometry.transforms import pose_matrix
+from cageplan.scene import Body, Scene
+
+TABLE = Body("table", Shape.primitive("box", extents=[0.4, 0.4, 0.02]), pose_matrix([0, 0, -0.01]))
+
+SPHERE_RADIUS = 0.02
+PIN_RADIUS = 0.005
+#: Pins at distance s from the centre: neighbours' surfaces are s*sqrt(2) - 2*PIN_RADIUS apart.
+SPHERE_PIN_THRESHOLD = (2 * SPHERE_RADIUS + 2 * PIN_RADIUS) / np.sqrt(2)
+
+
+def sphere_four_pins(s: float) -> Scene:
+    """A sphere on a table among four vertical pins under a palm."""
+    sphere = Body("sphere", Shape.primitive("sphere", radius=SPHERE_RADIUS), pose_matrix([0, 0, SPHERE_RADIUS]))
+    pins = tuple(
+        Body(
+            f"pin{i + 1}",
+            Shape.primitive("cylinder", radius=PIN_RADIUS, height=0.06),
+            pose_matrix([s * np.cos(i * np.pi / 2), s * np.sin(i * np.pi / 2), 0.03]),
+        )
+        for i in range(4)
+    )
+    palm = Body("palm", Shape.primitive("box", extents=[0.2, 0.2, 0.01]), pose_matrix([0, 0, 0.065]))
+    return Scene(sphere, pins + (palm,), (TABLE,), s)
+
+
+TORUS_MAJOR, TORUS_MINOR = 0.04, 0.008
+FINGER_RADIUS = 0.004
+PALM_HEIGHT = 0.08
+
+
+def torus_finger(tip_height: float) -> Scene:
+    """A torus lying on a table; a finger through its hole hangs from a palm to ``tip_height``."""
+    torus = Body(
+        "ring",
+        Shape.primitive("torus", major_radius=TORUS_MAJOR, minor_radius=TORUS_MINOR),
+        pose_matrix([0, 0, TORUS_MINOR]),
+    )
+    length = PALM_HEIGHT - tip_height
+    finger = Body(
+        "finger",
+        Shape.primitive("cylinder", radius=FINGER_RADIUS, height=length),
+        pose_matrix([0, 0, tip_height + 0.5 * length]),
+    )
+    palm = Body("palm", Shape.primitive("box", extents=[0.3, 0.3, 0.01]), pose_matrix([0, 0, PALM_HEIGHT + 0.005]))
+    return Scene(torus, (finger, palm), (TABLE,), tip_height)
+
+
+def parallel_plates(s: float) -> Scene:
+    """A sphere between two finite parallel plates whose inner faces are ``2 r + s`` apart."""
+    sphere = Body("sphere", Shape.primitive("sphere", radius=SPHERE_RADIUS), pose_matrix([0, 0, 0]))
+    offset = SPHERE_RADIUS + 0.5 * s + 0.002
+    plates = tuple(
+        Body(name, Shape.primitive("box", extents=[0.004, 0.08, 0.08]), pose_matrix([sign * offset, 0, 0]))
+        for name, sign in (("left", -1), ("right", 1))
+    )
+    return Scene(sphere, plates, (), s)
+
+
+def closed_box(wall: float = 0.001, inner: float = 0.06) -> Scene:
+    """A sphere inside a closed box of six thin walls: it can never escape."""
+    sphere = Body("sphere", Shape.primitive("sphere", radius=SPHERE_RADIUS), pose_matrix([0, 0, 0]))
+    half = 0.5 * inner + 0.5 * wall
+    walls = []
+    for axis in range(3):
+        for sign in (-1, 1):
+            extents = [inner + 2 * wall] * 3
+            extents[axis] = wall
+            position = [0.0, 0.0, 0.0]
+            position[axis] = sign * half
+            walls.append(Body(f"wall{axis}{'+' if sign > 0 else '-'}", Shape.primitive("box", extents=extents), pose_matrix(position)))
+    return Scene(sphere, tuple(walls), (), 0.0)

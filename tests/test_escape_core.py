@@ -1,0 +1,106 @@
+"""The planning core in analytic worlds (no FCL): only the small callables."""
+
+import numpy as np
+import pytest
+
+from cageplan.certify import certify_path, interpolate
+from cageplan.errors import PlannerError
+from cageplan.escape import EscapeProblem, PlanStatus, plan_escape, space_information, to_state
+from cageplan.planners import make_planner
+
+START = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+
+
+def shell_world(hole: bool):
+    """Valid unless the centre lies in the shell 0.5 <= |p| <= 0.6, optionally with a hole around +x."""
+
+    def is_valid(position, quat):
+        p = np.asarray(position)
+        r = np.linalg.norm(p)
+        if 0.5 <= r <= 0.6:
+            return hole and p[0] > 0.9 * r
+        return True
+
+    return is_valid
+
+
+def problem(is_valid, resolution=0.01):
+    return EscapeProblem(is_valid, START, 0.05, np.zeros(3), 0.8, resolution)
+
+
+@pytest.mark.parametrize("planner", ["RRT", "RRTConnect", "KPIECE1", "BITstar"])
+def test_escape_through_a_hole_reaches_the_far_region(planner):
+    outcome = plan_escape(problem(shell_world(hole=True)), planner, 5.0, np.random.default_rng(1))
+    assert outcome.status is PlanStatus.EXACT
+    assert outcome.path[0] == pytest.approx(START)
+    assert np.linalg.norm(outcome.path[-1, :3]) >= 0.8
+    assert outcome.checks > 0
+
+
+def test_closed_shell_gives_no_escape():
+    outcome = plan_escape(problem(shell_world(hole=False)), "RRTConnect", 0.3, np.random.default_rng(1))
+    assert outcome.status is PlanStatus.NOT_FOUND
+    assert len(outcome.path) == 0
+
+
+def test_motion_checks_are_spaced_by_the_resolution_as_a_length():
+    seen = []
+
+    def record(position, quat):
+        seen.append(np.asarray(position))
+        return True
+
+    resolution = 0.004
+    prob = problem(record, resolution)
+    si = space_information(prob)
+    a = to_state(si, START, prob.length_scale)
+    far = np.array([0.7, 0.0, 0.0, np.cos(0.5), 0.0, 0.0, np.sin(0.5)])  # translate and turn 1 rad
+    b = to_state(si, far, prob.length_scale)
+    assert si.checkMotion(a, b)
+    xs = np.sort([p[0] for p in seen] + [0.0, 0.7])
+    steps = np.diff(xs)
+    # translation plus rotation of a point at radius L stays within the resolution
+    assert (steps.max() + prob.length_scale * 1.0 / len(steps)) <= resolution * 1.0001
+    assert len(steps) >= 0.7 / resolution
+
+
+def test_unknown_planner_lists_the_available_ones():
+    with pytest.raises(PlannerError) as error:
+        make_planner("RRTx", None)
+    assert str(error.value) == (
+        "unknown planner 'RRTx'; available: AORRTC, BFMT, BITstar, BKPIECE1, FMT, InformedRRTstar, KPIECE1, "
+        "LBKPIECE1, RRT, RRTConnect, RRTstar, SORRTstar"
+    )
+
+
+def slab_clearance(position, quat):
+    """Distance of a point object of radius 0.01 to a wall |x| <= 0.001, |y| <= 0.1."""
+    x, y = position[0], position[1]
+    dx = max(abs(x) - 0.001, 0.0)
+    dy = max(abs(y) - 0.1, 0.0)
+    return float(np.hypot(dx, dy)) - 0.01
+
+
+def test_certification_rejects_a_straight_tunnel_through_a_thin_wall():
+    through = np.array([[-0.05, 0, 0, 1, 0, 0, 0], [0.05, 0, 0, 1, 0, 0, 0]], dtype=float)
+    certificate = certify_path(through, slab_clearance, 0.01, 1e-6)
+    assert not certificate.certified
+    assert certificate.failed_segment == 0
+    assert slab_clearance(certificate.failed_at[:3], None) < 1e-6
+
+
+def test_certification_accepts_a_path_around_the_wall():
+    around = np.array(
+        [[-0.05, 0, 0, 1, 0, 0, 0], [-0.05, 0.15, 0, 1, 0, 0, 0], [0.05, 0.15, 0, 1, 0, 0, 0]], dtype=float
+    )
+    certificate = certify_path(around, slab_clearance, 0.01, 1e-6)
+    assert certificate.certified
+    assert certificate.min_clearance == pytest.approx(0.05 - 0.001 - 0.01)
+
+
+def test_interpolation_matches_ompl_slerp_midpoint():
+    a = np.array([0, 0, 0, 1, 0, 0, 0], dtype=float)
+    b = np.array([1, 2, 0, np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)])
+    mid = interpolate(a, b, 0.5)
+    assert mid[:3] == pytest.approx([0.5, 1.0, 0.0])
+    assert mid[3:] == pytest.approx([np.cos(np.pi / 8), 0, 0, np.sin(np.pi / 8)])
