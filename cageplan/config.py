@@ -567,8 +567,9 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
         if isinstance(raw_objects, dict) and object_name in raw_objects:
             pass  # the object itself is invalid: already reported
         else:
-            close = difflib.get_close_matches(str(object_name), list(objects), n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else f"; defined: {', '.join(objects) or 'none'}"
+            known = [str(k) for k in raw_objects] if isinstance(raw_objects, dict) else []
+            close = difflib.get_close_matches(str(object_name), known, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else f"; defined: {', '.join(known) or 'none'}"
             problems.add(_join(path, "object"), f"unknown object {_fmt(object_name)}{hint}")
     else:
         obj = objects.get(object_name)
@@ -589,9 +590,9 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
         if parsed is not None:
             environment.append(parsed)
     count_before = len(problems.items)
-    family = None
-    if obj is not None:
-        family = builder.build(problems, path, raw, obj, object_pose, tuple(environment))
+    # Builders validate their keys even without a usable object, so every
+    # problem is reported in one go; they return None when obj is None.
+    family = builder.build(problems, path, raw, obj, object_pose, tuple(environment))
     if family is None or separation is None or len(problems.items) > count_before:
         return None
     digest = hashlib.sha256(

@@ -47,7 +47,7 @@ def build(problems, path, raw, obj, object_pose, environment):
             number = problems.number(f"{path}.analytic.{name}", value)
             if number is not None:
                 analytic[str(name)] = number
-    if any(b is None for b in bodies):
+    if obj is None or any(b is None for b in bodies):
         return None
     return CustomFamily(
         object=centred_object(obj.name, obj.shape, object_pose),
