@@ -55,11 +55,14 @@ UNSUPPORTED = {
     "PRMstar": "it hung with a Python validity checker (roadmap grown in a second thread)",
 }
 
-#: Default portfolio, cycled over trials. Chosen by measurement (see
-#: bench/planner_portfolio.py): KPIECE1 solved the narrow passages that
-#: RRTConnect missed, RRTConnect is fastest on open scenes, RRT is the
-#: papers' planner.
-DEFAULT_PORTFOLIO = ("KPIECE1", "RRTConnect", "RRT")
+#: Default portfolio, cycled over trials. Chosen by measurement
+#: (bench/planner_portfolio.py, 3 trials of 5 s each): near the torus
+#: threshold (fingertip at 1.1 x the tube diameter) RRT escaped 3/3 with a
+#: median 0.20 s, RRTConnect 3/3 in 0.40 s, KPIECE1 3/3 in 3.2 s; under a palm
+#: (thin slab of free space) RRT 0.06 s, RRTConnect 0.08 s, KPIECE1 0.14 s.
+#: KPIECE1 stays in because a prototype here found it alone on the real
+#: scissors scan (DESIGN §3).
+DEFAULT_PORTFOLIO = ("RRT", "KPIECE1", "RRTConnect")
 
 
 def check_planner_name(name: str) -> str | None:

@@ -106,3 +106,21 @@ def test_real_scissors_scan_resting_on_a_table_is_a_valid_start():
     sunk = Scene(Body("scissors", scissors.shape, scissors.pose @ pose_matrix([0, 0, -0.002])), (), (table,), 0.0)
     start = check_start(CollisionWorld(sunk, contact=1e-3 * L, margin=5e-4 * L), "scissors")
     assert not start.ok and start.pairs == ("table",)
+
+
+def test_open_and_degenerate_meshes_are_reported(tmp_path):
+    import trimesh
+
+    from cageplan.geometry.meshes import load_mesh
+
+    box = trimesh.creation.box(extents=[0.02, 0.02, 0.02])
+    vertices = np.vstack([box.vertices, [[0.01, 0.01, 0.01]]])  # a zero-area sliver
+    faces = np.vstack([box.faces[1:], [[0, 0, 1]]])  # one face removed, one degenerate added
+    trimesh.Trimesh(vertices, faces, process=False).export(tmp_path / "open.stl")
+    mesh, report = load_mesh(tmp_path / "open.stl")
+    assert not report.watertight
+    assert report.faces == 11 and report.degenerate_faces == 1
+    assert report.warnings() == [
+        "not watertight: containment checks at the start pose are unreliable",
+        "1 degenerate faces removed",
+    ]

@@ -69,7 +69,7 @@ def load_mesh(path: Path, scale: float = 1.0):
     if not path.is_file():
         raise GeometryError(f"{path}: mesh file not found")
     try:
-        loaded = trimesh.load(str(path), force="mesh", process=True)
+        loaded = trimesh.load(str(path), force="mesh", process=False)
     except Exception as exc:  # trimesh raises many types for bad files
         raise GeometryError(f"{path}: not a readable mesh ({type(exc).__name__}: {exc})") from None
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
@@ -77,10 +77,12 @@ def load_mesh(path: Path, scale: float = 1.0):
     mesh = loaded
     if scale != 1.0:
         mesh.apply_scale(scale)
+    mesh.merge_vertices()
     areas = mesh.area_faces
-    degenerate = int(np.count_nonzero(areas <= 1e-12 * max(float(areas.max()), 1e-300)))
+    keep = areas > 1e-12 * max(float(areas.max()), 1e-300)
+    degenerate = int(np.count_nonzero(~keep))
     if degenerate:
-        mesh.update_faces(areas > 1e-12 * float(areas.max()))
+        mesh.update_faces(keep)
         mesh.remove_unreferenced_vertices()
     if len(mesh.faces) == 0 or float(mesh.area) == 0.0:
         raise GeometryError(f"{path}: mesh has no area (all {degenerate} faces are degenerate)")

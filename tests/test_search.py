@@ -1,0 +1,78 @@
+"""Separation searches and summaries on synthetic verdicts (no planning)."""
+
+from types import SimpleNamespace
+
+import pytest
+
+from cageplan.query import Verdict
+from cageplan.search import BisectSearch, SweepSearch, separation_verdict, summarize
+
+
+def fake_cage(search="sweep"):
+    family = SimpleNamespace(contact_separation=0.01, analytic={"analytic_caged_max": 0.02})
+    planner = SimpleNamespace(names=("RRT",), trials=2, time_limit=1.0)
+    return SimpleNamespace(name="c", object="o", type="custom", search=search, family=family, planner=planner)
+
+
+def rows_for(verdicts: dict):
+    return [
+        {"separation": s, "verdict": v.value, "time_s": 0.5, "margin": 1e-5, "resolution": 1e-3}
+        for s, vs in verdicts.items()
+        for v in vs
+    ]
+
+
+def run_search(search, threshold):
+    while True:
+        batch = search.next_separations()
+        if not batch:
+            return search
+        for s in batch:
+            search.record(s, Verdict.ESCAPED if s > threshold else Verdict.NO_ESCAPE_FOUND)
+
+
+def test_one_certified_escape_decides_a_separation():
+    assert separation_verdict([Verdict.NO_ESCAPE_FOUND, Verdict.ESCAPED]) is Verdict.ESCAPED
+    assert separation_verdict([Verdict.NO_ESCAPE_FOUND, Verdict.UNCERTIFIED]) is Verdict.UNCERTIFIED
+    assert separation_verdict([Verdict.NO_ESCAPE_FOUND] * 3) is Verdict.NO_ESCAPE_FOUND
+
+
+def test_bisection_converges_to_the_threshold_within_tolerance():
+    search = run_search(BisectSearch(0.0, 1.0, 0.01), threshold=0.3337)
+    assert search.low <= 0.3337 < search.high
+    assert search.high - search.low <= 0.01
+    assert len(search.verdicts) == 2 + 7  # endpoints plus ceil(log2(100)) halvings
+
+
+def test_bisection_stops_when_the_range_does_not_bracket():
+    search = run_search(BisectSearch(0.5, 1.0, 0.01), threshold=0.2)
+    assert set(search.verdicts) == {0.5, 1.0}
+
+
+def test_sweep_summary_values_and_monotone_flag():
+    verdicts = {
+        0.01: [Verdict.NO_ESCAPE_FOUND] * 2,
+        0.02: [Verdict.NO_ESCAPE_FOUND, Verdict.UNCERTIFIED],
+        0.03: [Verdict.NO_ESCAPE_FOUND, Verdict.ESCAPED],
+        0.04: [Verdict.NO_ESCAPE_FOUND] * 2,
+    }
+    summary = summarize(fake_cage(), "m", rows_for(verdicts))
+    assert summary.escape_min == 0.03
+    assert summary.caged_max == 0.01  # 0.02 was uncertified: not counted as caged
+    assert summary.monotone is False  # 0.04 found no escape above an escape
+    assert summary.queries == 8 and summary.time_s == pytest.approx(4.0)
+    row = summary.row()
+    assert row["analytic_caged_max"] == 0.02 and row["contact_separation"] == 0.01
+
+
+def test_summary_cells_that_do_not_exist_are_none():
+    escaped = summarize(fake_cage(), "m", rows_for({0.01: [Verdict.ESCAPED], 0.02: [Verdict.ESCAPED]}))
+    assert escaped.caged_max is None and escaped.escape_min == 0.01 and escaped.monotone
+    caged = summarize(fake_cage(), "m", rows_for({0.01: [Verdict.NO_ESCAPE_FOUND]}))
+    assert caged.escape_min is None and caged.caged_max == 0.01
+
+
+def test_sweep_asks_once():
+    search = SweepSearch([0.1, 0.2])
+    assert search.next_separations() == [0.1, 0.2]
+    assert search.next_separations() == []
