@@ -1,0 +1,1 @@
+"""Analytic sufficient conditions and expectations from the papers, used as cross-checks."""

@@ -1,0 +1,163 @@
+"""``type: ring``: fingers through an object's through-holes, hanging from a palm, plus the table.
+
+The scissors paper's setting: the object lies on the table; a gripper
+inserts vertical fingers into the handle holes from directly above. The
+holes come from the object's top-view silhouette (interior rings); the
+handle pair is the pair of holes whose fitted ellipses' axes differ least.
+The separation ``s`` is the fingertip height above the table
+(``contact_separation = 0``): the whole gripper moves up by ``s``.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..analytic.ring import band_profile
+from ..geometry.shapes import Shape
+from ..geometry.silhouette import handle_pair, through_holes, top_view
+from ..geometry.transforms import pose_matrix, rpy_to_matrix
+from ..scene import Body, CageFamily, centred_object
+
+log = logging.getLogger(__name__)
+
+keys = ("finger", "holes", "palm_thickness", "table_thickness")
+required = ("finger",)
+
+
+@dataclass(frozen=True)
+class RingFamily(CageFamily):
+    """Fingers at fixed (x, y), tips at ``table_top + s``, and a palm on top."""
+
+    fingers: tuple = ()  # (name, xy (2,), Shape)
+    finger_length: float = 0.0
+    palm_shape: Shape | None = None
+    palm_xy: np.ndarray | None = None
+    palm_yaw_deg: float = 0.0
+    palm_thickness: float = 0.0
+    table_top: float = 0.0
+    holes: tuple = ()
+    used_holes: tuple = ()
+
+    def effectors_at(self, separation: float) -> tuple:
+        tip = self.table_top + separation
+        bodies = [
+            Body(name, shape, pose_matrix([xy[0], xy[1], tip + 0.5 * self.finger_length]))
+            for name, xy, shape in self.fingers
+        ]
+        palm_z = tip + self.finger_length + 0.5 * self.palm_thickness
+        palm_pose = pose_matrix([self.palm_xy[0], self.palm_xy[1], palm_z], rpy_to_matrix([0, 0, self.palm_yaw_deg]))
+        bodies.append(Body("palm", self.palm_shape, palm_pose))
+        return tuple(bodies)
+
+
+def build(problems, path, raw, obj, object_pose, environment):
+    from ..effectors import load_effector
+
+    finger = load_effector(problems, f"{path}.finger", raw.get("finger")) if "finger" in raw else None
+    holes_raw = raw.get("holes", "auto")
+    if holes_raw != "auto" and not (
+        isinstance(holes_raw, list) and holes_raw and all(isinstance(i, int) and i >= 0 for i in holes_raw)
+    ):
+        problems.add(f"{path}.holes", f"must be 'auto' or a list of hole indices (largest hole first), got {holes_raw!r}")
+        holes_raw = None
+    thickness = {}
+    for key in ("palm_thickness", "table_thickness"):
+        thickness[key] = problems.number(f"{path}.{key}", raw[key], positive=True) if key in raw else None
+    if finger is None or obj is None or holes_raw is None:
+        return None
+    if finger.shape.kind != "cylinder":
+        problems.add(f"{path}.finger", f"ring fingers must be cylinders, got {finger.shape.kind} in {finger.path.name}")
+        return None
+
+    body = centred_object(obj.name, obj.shape, object_pose)
+    mesh = obj.shape.to_trimesh().copy()
+    mesh.apply_transform(object_pose)
+    silhouette = top_view(mesh.vertices, mesh.faces)
+    radius = finger.shape.param("radius")
+    holes = through_holes(silhouette, min_area=np.pi * radius * radius)
+    usable = [i for i, h in enumerate(holes) if h.inscribed_radius > radius]
+    if holes_raw == "auto":
+        pair = handle_pair([holes[i] for i in usable])
+        used = tuple(usable[i] for i in pair)
+    else:
+        bad = [i for i in holes_raw if i >= len(holes) or i not in usable]
+        if bad:
+            listing = ", ".join(
+                f"[{i}] area {h.area:.4g}, inscribed radius {h.inscribed_radius:.4g}" for i, h in enumerate(holes)
+            )
+            problems.add(
+                f"{path}.holes",
+                f"holes {bad} do not exist or cannot take a finger of radius {radius:g}; found: {listing or 'none'}",
+            )
+            return None
+        used = tuple(holes_raw)
+    if not used:
+        problems.add(
+            f"{path}.object",
+            f"object {obj.name!r} has no through-hole that a finger of radius {radius:g} fits in (top view)",
+        )
+        return None
+
+    bounds = np.asarray(mesh.bounds)
+    size = float(np.linalg.norm(bounds[1] - bounds[0]))
+    object_height = float(bounds[1, 2] - bounds[0, 2])
+    length = finger.shape.param("height")
+    if length <= object_height:
+        problems.add(
+            f"{path}.finger",
+            f"finger length {length:g} must exceed the object's height {object_height:.4g} ({finger.path.name})",
+        )
+        return None
+    table_top = float(bounds[0, 2])
+    finger_xy = [_finger_position(holes[i], radius) for i in used]
+    if len(finger_xy) == 2:
+        line = finger_xy[1] - finger_xy[0]
+        yaw = float(np.degrees(np.arctan2(line[1], line[0])))
+    else:
+        yaw = holes[used[0]].ellipse.angle_deg
+    center_xy = 0.5 * (bounds[0, :2] + bounds[1, :2])
+    palm_thickness = thickness["palm_thickness"] or 0.05 * size
+    table_thickness = thickness["table_thickness"] or 0.1 * size
+    palm = Shape.primitive("box", extents=[2.0 * size, 2.0 * size, palm_thickness])
+    table = Body(
+        "table",
+        Shape.primitive("box", extents=[4.0 * size, 4.0 * size, table_thickness]),
+        pose_matrix([center_xy[0], center_xy[1], table_top - 0.5 * table_thickness]),
+    )
+    profiles = [band_profile(mesh, holes[i], silhouette) for i in used]
+    analytic = {
+        # every used handle must slide off its finger: the largest of the thinnest sections
+        "analytic_escape_lower": max(p.thinnest for p in profiles),
+        "band_thickest": max(p.thickest for p in profiles),
+    }
+    log.info("ring cage %s: holes %s, band thinnest %s", path, used, [round(p.thinnest, 6) for p in profiles])
+    shape = Shape.primitive("cylinder", radius=radius, height=length)
+    return RingFamily(
+        object=body,
+        environment=tuple(Body(b.name, b.shape, b.pose) for b in environment) + (table,),
+        contact_separation=0.0,
+        analytic=analytic,
+        fingers=tuple((f"finger{k + 1}", xy, shape) for k, xy in enumerate(finger_xy)),
+        finger_length=length,
+        palm_shape=palm,
+        palm_xy=center_xy,
+        palm_yaw_deg=yaw,
+        palm_thickness=palm_thickness,
+        table_top=table_top,
+        holes=tuple(holes),
+        used_holes=used,
+    )
+
+
+def _finger_position(hole, radius: float) -> np.ndarray:
+    """The ellipse centre (the paper's choice) when the finger fits there, else the inscribed centre."""
+    import shapely
+
+    center = np.asarray(hole.ellipse.center)
+    polygon = hole.polygon
+    if polygon.contains(shapely.Point(center)) and polygon.exterior.distance(shapely.Point(center)) > radius:
+        return center
+    return np.asarray(hole.inscribed_center)

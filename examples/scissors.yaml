@@ -1,0 +1,32 @@
+# Ring-type cages of scissors (Makita et al.): fingers hang from a palm
+# through the handle holes; s is the fingertip height above the table.
+# Analytic expectation: a handle can slip out only once s exceeds the
+# vertical thickness of its band along some section (analytic_escape_lower).
+units: m
+planner: {time_limit: 2.0, trials: 3, seed: 1}
+objects:
+  scissors_open: {mesh: ../objects/scissors_open.stl}
+  scissors_closed: {mesh: ../objects/scissors_closed.stl}
+  ycb_scissors: {mesh: ../../shared/objects/ycb_scissors/scissors.stl}
+cages:
+  - name: parametric-open-2-fingers
+    type: ring
+    object: scissors_open
+    finger: ../effectors/ring_finger.yaml
+    separation: {start: 0.004, stop: 0.012, step: 0.001}
+  - name: parametric-closed-2-fingers
+    type: ring
+    object: scissors_closed
+    finger: ../effectors/ring_finger.yaml
+    separation: {start: 0.004, stop: 0.012, step: 0.001}
+  - name: ycb-scan-1-finger
+    type: ring
+    object: ycb_scissors
+    finger: ../effectors/ring_finger.yaml
+    holes: [0]                  # the larger handle hole (1030 mm2)
+    separation: {start: 0.008, stop: 0.018, step: 0.001}
+  - name: ycb-scan-2-fingers
+    type: ring
+    object: ycb_scissors
+    finger: ../effectors/ring_finger.yaml
+    separation: {start: 0.008, stop: 0.018, step: 0.001}
