@@ -40,6 +40,8 @@ class RingFamily(CageFamily):
     table_top: float = 0.0
     holes: tuple = ()
     used_holes: tuple = ()
+    silhouette: object = None
+    band_profiles: tuple = ()
 
     def effectors_at(self, separation: float) -> tuple:
         tip = self.table_top + separation
@@ -149,6 +151,8 @@ def build(problems, path, raw, obj, object_pose, environment):
         table_top=table_top,
         holes=tuple(holes),
         used_holes=used,
+        silhouette=silhouette,
+        band_profiles=tuple(profiles),
     )
 
 

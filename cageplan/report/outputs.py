@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 
 from .plots import plot_cage
+from .setup_plots import setup_plot
 from .tables import write_summary
 
 log = logging.getLogger(__name__)
@@ -65,13 +66,17 @@ def write_outputs(config, out_dir: Path, summaries, rows, *, started: float, wor
 
     out_dir = Path(out_dir)
     info = provenance(config, started, workers)
-    plot_paths = {}
+    plot_paths: dict[str, list[str]] = {}
     if plots:
+        families = {cage.name: cage.family for cage in config.cages}
         for summary in summaries:
             cage_rows = [r for r in rows if r["cage"] == summary.cage]
             relative = Path("plots") / f"{summary.cage}.png"
             plot_cage(summary, cage_rows, out_dir / relative)
-            plot_paths[summary.cage] = relative.as_posix()
+            plot_paths[summary.cage] = [relative.as_posix()]
+            setup = Path("plots") / f"{summary.cage}-setup.png"
+            if setup_plot(families[summary.cage], out_dir / setup) is not None:
+                plot_paths[summary.cage].append(setup.as_posix())
     write_summary(out_dir, summaries, rows, info, plot_paths)
     (out_dir / "config.resolved.yaml").write_text(yaml.safe_dump(resolved_config(config), sort_keys=False))
     (out_dir / "provenance.json").write_text(json.dumps(info, indent=2) + "\n")

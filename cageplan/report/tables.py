@@ -66,7 +66,7 @@ def write_summary(out_dir: Path, summaries, rows: list[dict], provenance: dict, 
     Parameters
     ----------
     plots : dict
-        cage name -> plot path relative to ``out_dir``.
+        cage name -> list of plot paths relative to ``out_dir``.
     """
     out_dir = Path(out_dir)
     write_csv(out_dir / "queries.csv", rows, QUERY_COLUMNS)
@@ -109,7 +109,7 @@ def markdown(summaries, provenance: dict, plots: dict) -> str:
             lines.append("Analytic reference: " + ", ".join(f"`{k}` = {_md(v)}" for k, v in s.analytic.items()))
         lines += ["", "| separation | verdict |", "|---|---|"]
         lines += [f"| {sep:.6g} | {verdict.value} |" for sep, verdict in s.verdicts.items()]
-        if s.cage in plots:
-            lines += ["", f"![{s.cage}]({plots[s.cage]})"]
+        for plot in plots.get(s.cage, []):
+            lines += ["", f"![{s.cage}]({plot})"]
     lines.append("")
     return "\n".join(lines)

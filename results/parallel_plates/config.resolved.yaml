@@ -68,9 +68,9 @@ cages:
   contact_separation: 0.0
   planner:
     names:
+    - RRT
     - KPIECE1
     - RRTConnect
-    - RRT
     time_limit: 1.0
     trials: 3
     seed: 1
@@ -79,4 +79,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 02987edd58a50339
+  config_hash: d10839cac70c425f

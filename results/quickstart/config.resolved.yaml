@@ -129,9 +129,9 @@ cages:
   contact_separation: 25.0
   planner:
     names:
+    - RRT
     - KPIECE1
     - RRTConnect
-    - RRT
     time_limit: 1.0
     trials: 2
     seed: 1
@@ -140,4 +140,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: afe40bee3bc6bc39
+  config_hash: 595c31385fb6d3ef

@@ -1,0 +1,175 @@
+source: examples/scissors.yaml
+units: m
+raw:
+  units: m
+  planner:
+    time_limit: 2.0
+    trials: 3
+    seed: 1
+  objects:
+    scissors_open:
+      mesh: ../objects/scissors_open.stl
+    scissors_closed:
+      mesh: ../objects/scissors_closed.stl
+    ycb_scissors:
+      mesh: ../../shared/objects/ycb_scissors/scissors.stl
+  cages:
+  - name: parametric-open-2-fingers
+    type: ring
+    object: scissors_open
+    finger: ../effectors/ring_finger.yaml
+    separation:
+      start: 0.004
+      stop: 0.012
+      step: 0.001
+  - name: parametric-closed-2-fingers
+    type: ring
+    object: scissors_closed
+    finger: ../effectors/ring_finger.yaml
+    separation:
+      start: 0.004
+      stop: 0.012
+      step: 0.001
+  - name: ycb-scan-1-finger
+    type: ring
+    object: ycb_scissors
+    finger: ../effectors/ring_finger.yaml
+    holes:
+    - 0
+    separation:
+      start: 0.008
+      stop: 0.018
+      step: 0.001
+  - name: ycb-scan-2-fingers
+    type: ring
+    object: ycb_scissors
+    finger: ../effectors/ring_finger.yaml
+    separation:
+      start: 0.008
+      stop: 0.018
+      step: 0.001
+cages:
+- name: parametric-open-2-fingers
+  type: ring
+  object: scissors_open
+  search: sweep
+  separations:
+  - 0.004
+  - 0.005
+  - 0.006
+  - 0.007
+  - 0.008
+  - 0.009
+  - 0.01
+  - 0.011
+  - 0.012
+  tolerance: 0.000125
+  contact_separation: 0.0
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 2.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 19777fd7dec381f1
+- name: parametric-closed-2-fingers
+  type: ring
+  object: scissors_closed
+  search: sweep
+  separations:
+  - 0.004
+  - 0.005
+  - 0.006
+  - 0.007
+  - 0.008
+  - 0.009
+  - 0.01
+  - 0.011
+  - 0.012
+  tolerance: 0.000125
+  contact_separation: 0.0
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 2.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: e2a98c0e314da488
+- name: ycb-scan-1-finger
+  type: ring
+  object: ycb_scissors
+  search: sweep
+  separations:
+  - 0.008
+  - 0.009
+  - 0.01
+  - 0.011
+  - 0.012
+  - 0.013
+  - 0.014
+  - 0.015
+  - 0.016
+  - 0.017
+  - 0.018
+  tolerance: 0.00015624999999999998
+  contact_separation: 0.0
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 2.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: eb4b686ba919bf6e
+- name: ycb-scan-2-fingers
+  type: ring
+  object: ycb_scissors
+  search: sweep
+  separations:
+  - 0.008
+  - 0.009
+  - 0.01
+  - 0.011
+  - 0.012
+  - 0.013
+  - 0.014
+  - 0.015
+  - 0.016
+  - 0.017
+  - 0.018
+  tolerance: 0.00015624999999999998
+  contact_separation: 0.0
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 2.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 694851bd5e02a1bf
