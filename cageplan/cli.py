@@ -31,6 +31,12 @@ def _parser() -> argparse.ArgumentParser:
     verify.add_argument("--resume", action="store_true", help="skip queries already in queries.jsonl")
     verify.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     verify.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
+    pairs = sub.add_parser("pairs", help="list the antipodal element pairs of a mesh's convex hull")
+    pairs.add_argument("mesh", type=Path, help="mesh file (STL, OBJ, PLY, ...)")
+    pairs.add_argument("--scale", type=float, default=1.0, help="uniform scale applied to the mesh")
+    pairs.add_argument("--kind", choices=["vertex-vertex", "vertex-face", "edge-edge", "edge-face", "face-face"], help="only this kind")
+    pairs.add_argument("--json", action="store_true", help="JSON with contact frames instead of a table")
+    pairs.add_argument("-v", "--verbose", action="count", default=0)
     return parser
 
 
@@ -53,6 +59,8 @@ def main(argv=None) -> int:
     try:
         if args.command == "verify":
             return verify(args)
+        if args.command == "pairs":
+            return list_pairs(args)
     except ConfigError as exc:
         sys.stderr.write(f"error: {exc}\n")
         return EXIT_CONFIG
@@ -85,6 +93,59 @@ def verify(args) -> int:
     summaries, rows = runner.run()
     write_outputs(config, out_dir, summaries, rows, started=started, workers=workers, plots=not args.no_plots)
     sys.stdout.write(_summary_text(summaries, out_dir, runner.reused))
+    return EXIT_OK
+
+
+def list_pairs(args) -> int:
+    import json
+
+    from .errors import ConfigError, GeometryError
+    from .geometry.hull import element_pairs
+    from .geometry.meshes import load_mesh
+
+    if args.scale <= 0:
+        raise ConfigError([f"--scale: must be > 0, got {args.scale:g}"], source="command line")
+    try:
+        mesh, _ = load_mesh(args.mesh, args.scale)
+    except GeometryError as exc:
+        raise ConfigError([str(exc)], source="command line") from None
+    began = time.perf_counter()
+    pairs = element_pairs(mesh.vertices)
+    elapsed = time.perf_counter() - began
+    index: dict[str, int] = {}
+    rows = []
+    for pair in pairs:
+        number = index.get(pair.kind, 0)
+        index[pair.kind] = number + 1
+        if args.kind is None or pair.kind == args.kind:
+            rows.append((pair, number))
+    if args.json:
+        document = [
+            {
+                "kind": pair.kind,
+                "index": number,
+                "separation": pair.separation,
+                "labels": [
+                    {"element": list(label.element), "point": label.point.tolist(), "normal": label.normal.tolist(), "frame": label.frame.tolist()}
+                    for label in pair.labels
+                ],
+            }
+            for pair, number in rows
+        ]
+        sys.stdout.write(json.dumps(document, indent=1) + "\n")
+        return EXIT_OK
+    counts = ", ".join(f"{count} {kind}" for kind, count in index.items()) or "none"
+    lines = [
+        f"{args.mesh.name}: {len(mesh.vertices)} vertices; pairs: {counts} ({elapsed * 1000:.1f} ms)",
+        f"{'kind':<14} {'#':>3} {'separation':>12}  {'first contact':<30} {'second contact':<30} elements",
+    ]
+    for pair, number in rows:
+        a, b = pair.labels
+        point = lambda p: "(" + ", ".join(f"{v:.4g}" for v in p) + ")"  # noqa: E731
+        lines.append(
+            f"{pair.kind:<14} {number:>3} {pair.separation:>12.6g}  {point(a.point):<30} {point(b.point):<30} {list(a.element)} / {list(b.element)}"
+        )
+    sys.stdout.write("\n".join(lines) + "\n")
     return EXIT_OK
 
 

@@ -117,6 +117,7 @@ class SeparationSpec:
 
     values: tuple
     tolerance: float
+    relative: bool = False  #: values are offsets above the cage's contact separation
 
     @property
     def low(self) -> float:
@@ -427,7 +428,19 @@ def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_
     if not isinstance(raw, dict):
         problems.add(path, f"must be a mapping {{start, stop, step}} or {{values}}, got {_fmt(raw)}")
         return None
-    if "values" in raw:
+    relative = "above_contact" in raw
+    if relative:
+        raw = problems.mapping(path, raw, ("above_contact", "step"), required=("above_contact", "step"))
+        bracket = problems.vector(_join(path, "above_contact"), raw.get("above_contact"), 2)
+        step = problems.number(_join(path, "step"), raw.get("step"), positive=True) if "step" in raw else None
+        if bracket is None or step is None:
+            return None
+        if bracket[0] < 0 or bracket[0] > bracket[1]:
+            problems.add(_join(path, "above_contact"), f"must be [low, high] with 0 <= low <= high, got {_fmt(bracket.tolist())}")
+            return None
+        count = int(np.floor((bracket[1] - bracket[0]) / step + 1e-9)) + 1
+        values = tuple(float(round(bracket[0] + i * step, 12)) for i in range(count))
+    elif "values" in raw:
         problems.mapping(path, raw, ("values",))
         values = raw["values"]
         if not isinstance(values, list) or not values:
@@ -460,13 +473,14 @@ def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_
     if search == "bisect" and len(values) < 2:
         problems.add(path, f"bisect needs a range with start < stop, got {_fmt(list(values))}")
         return None
-    return SeparationSpec(values=values, tolerance=float(tolerance))
+    return SeparationSpec(values=values, tolerance=float(tolerance), relative=relative)
 
 
 # --------------------------------------------------------------------------
 # Top level
 # --------------------------------------------------------------------------
-TOP_KEYS = ("units", "planner", "tolerances", "objects", "cages")
+#: ``definitions`` is free-form and ignored: a place for YAML anchors (&name) to reuse.
+TOP_KEYS = ("units", "planner", "tolerances", "definitions", "objects", "cages")
 COMMON_CAGE_KEYS = (
     "name",
     "type",
@@ -595,6 +609,14 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     family = builder.build(problems, path, raw, obj, object_pose, tuple(environment))
     if family is None or separation is None or len(problems.items) > count_before:
         return None
+    if separation.relative:
+        if family.contact_separation is None:
+            problems.add(_join(path, "separation.above_contact"), f"cage type {kind!r} has no contact separation to start from")
+            return None
+        contact = family.contact_separation
+        separation = SeparationSpec(
+            values=tuple(round(contact + v, 12) for v in separation.values), tolerance=separation.tolerance
+        )
     digest = hashlib.sha256(
         json.dumps(
             {

@@ -1,9 +1,15 @@
 """Effector definition files (``effectors/*.yaml``).
 
-An effector file names a shape (primitive or mesh, relative to the file)::
+An effector file gives either a parametric curved effector, built in its
+contact frame (see :mod:`cageplan.geometry.effector_shapes`)::
+
+    name: torus-ring-46
+    kind: torus_ring
+    params: {inner_radius: 0.046, tube_radius: 0.01}
+
+or a plain shape (primitive or mesh, relative to the file)::
 
     name: ring-finger
-    description: vertical finger for ring-type cages
     shape: {primitive: {type: cylinder, radius: 0.004, height: 0.12}}
 """
 
@@ -12,20 +18,38 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from .config import Problems, parse_shape, read_yaml
 from .errors import ConfigError
+from .geometry.effector_shapes import EFFECTOR_KINDS, effector_shape
 from .geometry.shapes import Shape
 
-EFFECTOR_KEYS = ("name", "description", "shape")
+EFFECTOR_KEYS = ("name", "description", "shape", "kind", "params")
 
 
 @dataclass(frozen=True)
 class EffectorSpec:
-    """A named effector shape in its own frame."""
+    """A named effector.
+
+    Attributes
+    ----------
+    name : str
+    shape : Shape
+    path : Path
+    kind : str
+        A key of :data:`~cageplan.geometry.effector_shapes.EFFECTOR_KINDS`, or ``"shape"``.
+    params : dict
+    offset : (4, 4) float
+        Pose of the shape in the effector's contact frame.
+    """
 
     name: str
     shape: Shape
     path: Path
+    kind: str = "shape"
+    params: dict | None = None
+    offset: np.ndarray | None = None
 
 
 def load_effector(problems: Problems, key: str, value) -> EffectorSpec | None:
@@ -46,12 +70,21 @@ def load_effector(problems: Problems, key: str, value) -> EffectorSpec | None:
         problems.add(key, "; ".join(exc.problems))
         return None
     inner = Problems(path.parent)
-    inner.mapping("", raw, EFFECTOR_KEYS, required=("shape",))
-    shape = None
-    if "shape" in raw:
+    inner.mapping("", raw, EFFECTOR_KEYS)
+    shape, kind, params, offset = None, "shape", None, np.eye(4)
+    if ("shape" in raw) == ("kind" in raw):
+        inner.add("shape", "give exactly one of shape or kind (+ params)")
+    elif "shape" in raw:
         shape, _, _ = parse_shape(inner, "shape", raw["shape"])
+    else:
+        kind = inner.choice("kind", raw["kind"], tuple(EFFECTOR_KINDS))
+        raw_params = inner.mapping("params", raw.get("params"), EFFECTOR_KINDS.get(kind, ()), EFFECTOR_KINDS.get(kind, ()))
+        if kind is not None and raw_params is not None:
+            params = {name: inner.number(f"params.{name}", raw_params.get(name), positive=True) for name in EFFECTOR_KINDS[kind] if name in raw_params}
+            if len(params) == len(EFFECTOR_KINDS[kind]) and all(v is not None for v in params.values()):
+                shape, offset = effector_shape(kind, params)
     for problem in inner.items:
         problems.add(key, f"{path.name}: {problem}")
     if shape is None or inner.items:
         return None
-    return EffectorSpec(name=str(raw.get("name", path.stem)), shape=shape, path=path)
+    return EffectorSpec(name=str(raw.get("name", path.stem)), shape=shape, path=path, kind=kind, params=params, offset=offset)

@@ -60,7 +60,8 @@ def fcl_geometries(shape: Shape) -> list:
     return [bvh]
 
 
-def _fcl_transform(pose: np.ndarray):
+def fcl_transform(pose: np.ndarray):
+    """fcl.Transform of a (4, 4) float pose."""
     import fcl
 
     return fcl.Transform(np.asarray(pose[:3, :3], dtype=np.float64), np.asarray(pose[:3, 3], dtype=np.float64))
@@ -106,7 +107,7 @@ class CollisionWorld:
         self._obstacles: list = []  # (name index, CollisionObject)
         for index, body in enumerate(scene.obstacles):
             self.names.append(body.name)
-            transform = _fcl_transform(body.pose)
+            transform = fcl_transform(body.pose)
             for geometry in fcl_geometries(body.shape):
                 self._obstacles.append((index, fcl.CollisionObject(geometry, transform)))
         certified = scene.object.shape.offset(-self.contact)

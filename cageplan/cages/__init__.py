@@ -5,9 +5,13 @@ and ``build(problems, path, raw, obj, object_pose, environment)``.
 """
 
 from . import custom, ring
+from .pairs import PairCageType
 
 #: type name -> builder module
 CAGE_TYPES = {
     "custom": custom,
     "ring": ring,
+    "vertex-vertex": PairCageType("vertex-vertex"),
+    "vertex-face": PairCageType("vertex-face"),
+    "edge-edge": PairCageType("edge-edge"),
 }

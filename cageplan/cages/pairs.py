@@ -1,0 +1,204 @@
+"""``type: vertex-vertex | vertex-face | edge-edge``: two curved effectors on an antipodal element pair.
+
+The pair (see :mod:`cageplan.geometry.hull`) is found on the object's convex
+hull in the object's frame and carried to the world by ``object_pose``, so
+placement is right for any pose. Each effector's contact frame is put on
+its side's label (z along the inward normal, towards the object):
+
+- vertex–vertex: cups or rings, both axes on the pair line;
+- vertex–face: a cup or ring on the vertex, a plate on the face;
+- edge–edge: half-cylinders, each along its edge, opening towards the object.
+
+An effector that cuts into the object at its label (a cup around a blunt
+corner) backs off along its axis until it just touches; one that does not
+reach the object (a ring around a vertex) advances until it touches. ``s`` is
+the distance between the two effectors' contact points, so
+``contact_separation`` is the pair's length plus those signed offsets (the
+pair's length for cups on sharp vertices, and for plates).
+For ``s`` above it, each effector moves back by half the excess.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..geometry.hull import element_pairs
+from ..geometry.transforms import pose_matrix
+from ..scene import Body, CageFamily, centred_object
+
+log = logging.getLogger(__name__)
+
+#: Effector kinds each side of a pair type accepts.
+SIDE_KINDS = {
+    "vertex-vertex": (("hemispherical_cup", "torus_ring"), ("hemispherical_cup", "torus_ring")),
+    "vertex-face": (("hemispherical_cup", "torus_ring"), ("plate",)),
+    "edge-edge": (("half_cylinder", "cylinder"), ("half_cylinder", "cylinder")),
+}
+
+
+@dataclass(frozen=True)
+class PairFamily(CageFamily):
+    """Two effectors on an element pair, symmetric about the pair's middle."""
+
+    contact_frames: tuple = ()  # world (4, 4) frame of each effector at contact
+    effector_shapes: tuple = ()  # (name, Shape, offset (4, 4))
+    pair: object = None
+    pair_index: int = 0
+
+    def effectors_at(self, separation: float) -> tuple:
+        back_off = 0.5 * (separation - self.contact_separation)
+        bodies = []
+        for frame, (name, shape, offset) in zip(self.contact_frames, self.effector_shapes):
+            bodies.append(Body(name, shape, frame @ pose_matrix([0.0, 0.0, -back_off]) @ offset))
+        return tuple(bodies)
+
+
+def cup_pair_caged_max(length: float, radius_a: float, radius_b: float) -> float | None:
+    """Sufficient caging bound of a vertex–vertex pair in two hemispherical cups.
+
+    Derivation. Let the cups' inner poles be ``s`` apart on the pair line,
+    with inner radii ``ρa``, ``ρb``, and let the object's vertices ``u``, ``v``
+    (``|u - v| = d`` for ever: the object is rigid) start at the poles. A
+    cup's inside is a half-ball bounded by its solid wall and its mouth
+    disc; a point of the object inside it can leave only through the mouth.
+    Escaping needs one vertex to leave first (or both at once), say ``u``
+    crossing mouth A while ``v`` is still in half-ball B. The farthest a point
+    of mouth A (radius ``ρa``, its centre ``m = s - ρa - ρb`` from B's centre)
+    can be from half-ball B is ``sqrt(m² + ρa²) + ρb``. So while
+    ``d > sqrt(m² + ρa²) + ρb`` and ``d > sqrt(m² + ρb²) + ρa`` no escape
+    exists, i.e. for every ``s < ρa + ρb + min(sqrt((d-ρb)² - ρa²), sqrt((d-ρa)² - ρb²))``.
+
+    Returns
+    -------
+    caged_max : float or None
+        ``None`` when ``d <= ρa + ρb`` (the bound is empty).
+    """
+    first, second = (length - radius_b) ** 2 - radius_a**2, (length - radius_a) ** 2 - radius_b**2
+    if length <= radius_a + radius_b or min(first, second) <= 0:
+        return None
+    return float(radius_a + radius_b + np.sqrt(min(first, second)))
+
+
+class PairCageType:
+    """Config parsing and building of one pair cage type (a registry entry)."""
+
+    keys = ("effectors", "pair")
+    required = ("effectors",)
+
+    def __init__(self, kind: str):
+        self.kind = kind
+
+    def build(self, problems, path, raw, obj, object_pose, environment):
+        from ..effectors import load_effector
+
+        raw_effectors = raw.get("effectors")
+        if not (isinstance(raw_effectors, list) and len(raw_effectors) == 2):
+            problems.add(f"{path}.effectors", f"must be a list of two effector files, got {raw_effectors!r}")
+            return None
+        effectors = [load_effector(problems, f"{path}.effectors[{i}]", value) for i, value in enumerate(raw_effectors)]
+        for side, effector in enumerate(effectors):
+            allowed = SIDE_KINDS[self.kind][side]
+            if effector is not None and effector.kind not in allowed:
+                problems.add(
+                    f"{path}.effectors[{side}]",
+                    f"a {self.kind} cage needs {' or '.join(allowed)} on this side, got {effector.kind} ({effector.path.name})",
+                )
+                effectors[side] = None
+        choice = raw.get("pair", "auto")
+        if choice != "auto" and (isinstance(choice, bool) or not isinstance(choice, int) or choice < 0):
+            problems.add(f"{path}.pair", f"must be 'auto' or a pair index >= 0, got {choice!r}")
+            return None
+        if obj is None or any(e is None for e in effectors):
+            return None
+
+        vertices = obj.shape.local_vertices()
+        pairs = [p for p in element_pairs(vertices) if p.kind == self.kind]
+        if not pairs:
+            problems.add(f"{path}.type", f"object {obj.name!r} has no {self.kind} pair on its convex hull")
+            return None
+        if choice == "auto":
+            separations = [p.separation for p in pairs]
+            index = int(np.argmax(separations) if self.kind == "vertex-vertex" else np.argmin(separations))
+        elif choice >= len(pairs):
+            problems.add(f"{path}.pair", f"object {obj.name!r} has {len(pairs)} {self.kind} pairs (0..{len(pairs) - 1}), got {choice}")
+            return None
+        else:
+            index = choice
+        pair = pairs[index]
+        body = centred_object(obj.name, obj.shape, object_pose)
+        frames = [object_pose @ label.frame for label in pair.labels]
+        shapes = [(f"{self.kind.split('-')[side]}-effector{side + 1}", e.shape, e.offset) for side, e in enumerate(effectors)]
+        back_offs = [_touching_offset(body, frames[k], shapes[k][1], shapes[k][2]) for k in range(2)]
+        # fold each back-off into its frame so that s = contact_separation touches on both sides
+        frames = [frames[k] @ pose_matrix([0.0, 0.0, -back_offs[k]]) for k in range(2)]
+        contact = float(pair.separation + sum(back_offs))
+        analytic = {"pair_length": float(pair.separation)}
+        radii = [e.params["radius"] if e.kind == "hemispherical_cup" else None for e in effectors]
+        if self.kind == "vertex-vertex" and None not in radii and max(abs(b) for b in back_offs) <= 1e-5 * pair.separation:
+            bound = cup_pair_caged_max(pair.separation, radii[0], radii[1])
+            if bound is not None:
+                analytic["analytic_caged_max"] = bound
+        log.info("%s: %s pair %d of %d, length %.6g, contact %.6g", path, self.kind, index, len(pairs), pair.separation, contact)
+        return PairFamily(
+            object=body,
+            environment=tuple(Body(b.name, b.shape, b.pose) for b in environment),
+            contact_separation=contact,
+            analytic=analytic,
+            contact_frames=tuple(frames),
+            effector_shapes=tuple(shapes),
+            pair=pair,
+            pair_index=index,
+        )
+
+
+def _touching_offset(obj_body, frame, shape, offset) -> float:
+    """Signed back-off along the frame's -z at which the effector just touches the object.
+
+    Positive when the effector at its label penetrates the object (a cup
+    whose wall cuts a blunt corner) and must back off; negative when it does
+    not reach the object (a ring around a vertex) and must advance until it
+    touches. Zero when it touches at the label. Accurate to 1e-6 of the
+    object radius.
+    """
+    import fcl
+
+    from ..world import fcl_geometries, fcl_transform
+
+    object_pieces = [fcl.CollisionObject(g, fcl_transform(obj_body.pose)) for g in fcl_geometries(obj_body.shape)]
+    effector_geometries = fcl_geometries(shape)
+    request = fcl.CollisionRequest()
+
+    def collides(back: float) -> bool:
+        pose = frame @ pose_matrix([0.0, 0.0, -back]) @ offset
+        for geometry in effector_geometries:
+            effector = fcl.CollisionObject(geometry, fcl_transform(pose))
+            for piece in object_pieces:
+                if fcl.collide(effector, piece, request, fcl.CollisionResult()):
+                    return True
+        return False
+
+    scale = obj_body.shape.bounding_center_radius()[1]
+    resolution = 1e-6 * scale
+    if collides(resolution):  # penetrates: back off to the first free offset
+        low, high = resolution, scale
+        while collides(high):
+            high *= 2.0
+    elif collides(-resolution):  # touches at the label
+        return 0.0
+    else:  # does not reach: advance to the first contact
+        step = scale / 50.0
+        high = -resolution
+        low = high - step
+        while not collides(low):
+            high, low = low, low - step
+            if low < -2.0 * scale:
+                log.warning("effector never touches the object when advanced along its axis; left at its label")
+                return 0.0
+    # collides(low) is True, collides(high) is False (for the advance, low < high as well)
+    while abs(high - low) > resolution:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if collides(middle) else (low, middle)
+    return float(high)

@@ -1,0 +1,202 @@
+# Curved-effector cages on antipodal element pairs (whole-arm grasping paper, Seo, Kim, Yim and Kumar).
+# Every object x pair type that its convex hull has, with the paper's effectors: torus rings
+# (46 mm inner radius) on vertices, a plate on faces, half-cylinders along edges. Each cage is
+# swept at the paper's 1 cm resolution and bisected to 1 mm. Two extra cages use hemispherical
+# cups where an analytic bound exists (spindle tips) or is asked for (cup on the cone's apex).
+# Pairs that do not exist on a hull (a box has no strict vertex-face or edge-edge pair: its
+# width pairs are face-face) are listed by `cageplan pairs`, not caged.
+units: m
+planner: {time_limit: 0.5, trials: 3, seed: 1}
+definitions:   # free-form; holds YAML anchors
+  - &ring ../effectors/torus_ring.yaml
+  - &plate ../effectors/plate.yaml
+  - &trough ../effectors/half_cylinder.yaml
+  - &cup ../effectors/hemispherical_cup.yaml
+objects:
+  tetrahedron: {mesh: ../objects/tetrahedron.stl}
+  box: {mesh: ../objects/box.stl}
+  cone: {mesh: ../objects/cone.stl}
+  cone_like: {mesh: ../objects/cone_like.stl}
+  spindle: {mesh: ../objects/spindle.stl}
+  rock: {mesh: ../objects/rock.stl}
+cages:
+  - name: tetrahedron-vv-1cm
+    type: vertex-vertex
+    object: tetrahedron
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: tetrahedron-vv-1mm
+    type: vertex-vertex
+    object: tetrahedron
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: tetrahedron-vf-1cm
+    type: vertex-face
+    object: tetrahedron
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: tetrahedron-vf-1mm
+    type: vertex-face
+    object: tetrahedron
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: tetrahedron-ee-1cm
+    type: edge-edge
+    object: tetrahedron
+    effectors: [*trough, *trough]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: tetrahedron-ee-1mm
+    type: edge-edge
+    object: tetrahedron
+    effectors: [*trough, *trough]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: box-vv-1cm
+    type: vertex-vertex
+    object: box
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: box-vv-1mm
+    type: vertex-vertex
+    object: box
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: cone-vv-1cm
+    type: vertex-vertex
+    object: cone
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: cone-vv-1mm
+    type: vertex-vertex
+    object: cone
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: cone-vf-1cm
+    type: vertex-face
+    object: cone
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: cone-vf-1mm
+    type: vertex-face
+    object: cone
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: cone_like-vv-1cm
+    type: vertex-vertex
+    object: cone_like
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: cone_like-vv-1mm
+    type: vertex-vertex
+    object: cone_like
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: cone_like-vf-1cm
+    type: vertex-face
+    object: cone_like
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: cone_like-vf-1mm
+    type: vertex-face
+    object: cone_like
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: cone_like-ee-1cm
+    type: edge-edge
+    object: cone_like
+    effectors: [*trough, *trough]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: cone_like-ee-1mm
+    type: edge-edge
+    object: cone_like
+    effectors: [*trough, *trough]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: spindle-vv-1cm
+    type: vertex-vertex
+    object: spindle
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: spindle-vv-1mm
+    type: vertex-vertex
+    object: spindle
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: rock-vv-1cm
+    type: vertex-vertex
+    object: rock
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: rock-vv-1mm
+    type: vertex-vertex
+    object: rock
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: rock-vf-1cm
+    type: vertex-face
+    object: rock
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: rock-vf-1mm
+    type: vertex-face
+    object: rock
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: rock-ee-1cm
+    type: edge-edge
+    object: rock
+    effectors: [*trough, *trough]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: rock-ee-1mm
+    type: edge-edge
+    object: rock
+    effectors: [*trough, *trough]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: spindle-vv-cups-1cm
+    type: vertex-vertex
+    object: spindle
+    effectors: [*cup, *cup]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: cone-vf-cup-1cm
+    type: vertex-face
+    object: cone
+    effectors: [*cup, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: spindle-vv-cups-1mm
+    type: vertex-vertex
+    object: spindle
+    effectors: [*cup, *cup]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: cone-vf-cup-1mm
+    type: vertex-face
+    object: cone
+    effectors: [*cup, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001

@@ -1,0 +1,1258 @@
+source: examples/curved_effectors.yaml
+units: m
+raw:
+  units: m
+  planner:
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+  definitions:
+  - ../effectors/torus_ring.yaml
+  - ../effectors/plate.yaml
+  - ../effectors/half_cylinder.yaml
+  - ../effectors/hemispherical_cup.yaml
+  objects:
+    tetrahedron:
+      mesh: ../objects/tetrahedron.stl
+    box:
+      mesh: ../objects/box.stl
+    cone:
+      mesh: ../objects/cone.stl
+    cone_like:
+      mesh: ../objects/cone_like.stl
+    spindle:
+      mesh: ../objects/spindle.stl
+    rock:
+      mesh: ../objects/rock.stl
+  cages:
+  - name: tetrahedron-vv-1cm
+    type: vertex-vertex
+    object: tetrahedron
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: tetrahedron-vv-1mm
+    type: vertex-vertex
+    object: tetrahedron
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: tetrahedron-vf-1cm
+    type: vertex-face
+    object: tetrahedron
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: tetrahedron-vf-1mm
+    type: vertex-face
+    object: tetrahedron
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: tetrahedron-ee-1cm
+    type: edge-edge
+    object: tetrahedron
+    effectors:
+    - ../effectors/half_cylinder.yaml
+    - ../effectors/half_cylinder.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: tetrahedron-ee-1mm
+    type: edge-edge
+    object: tetrahedron
+    effectors:
+    - ../effectors/half_cylinder.yaml
+    - ../effectors/half_cylinder.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: box-vv-1cm
+    type: vertex-vertex
+    object: box
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: box-vv-1mm
+    type: vertex-vertex
+    object: box
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: cone-vv-1cm
+    type: vertex-vertex
+    object: cone
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: cone-vv-1mm
+    type: vertex-vertex
+    object: cone
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: cone-vf-1cm
+    type: vertex-face
+    object: cone
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: cone-vf-1mm
+    type: vertex-face
+    object: cone
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: cone_like-vv-1cm
+    type: vertex-vertex
+    object: cone_like
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: cone_like-vv-1mm
+    type: vertex-vertex
+    object: cone_like
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: cone_like-vf-1cm
+    type: vertex-face
+    object: cone_like
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: cone_like-vf-1mm
+    type: vertex-face
+    object: cone_like
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: cone_like-ee-1cm
+    type: edge-edge
+    object: cone_like
+    effectors:
+    - ../effectors/half_cylinder.yaml
+    - ../effectors/half_cylinder.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: cone_like-ee-1mm
+    type: edge-edge
+    object: cone_like
+    effectors:
+    - ../effectors/half_cylinder.yaml
+    - ../effectors/half_cylinder.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: spindle-vv-1cm
+    type: vertex-vertex
+    object: spindle
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: spindle-vv-1mm
+    type: vertex-vertex
+    object: spindle
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: rock-vv-1cm
+    type: vertex-vertex
+    object: rock
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: rock-vv-1mm
+    type: vertex-vertex
+    object: rock
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: rock-vf-1cm
+    type: vertex-face
+    object: rock
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: rock-vf-1mm
+    type: vertex-face
+    object: rock
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: rock-ee-1cm
+    type: edge-edge
+    object: rock
+    effectors:
+    - ../effectors/half_cylinder.yaml
+    - ../effectors/half_cylinder.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: rock-ee-1mm
+    type: edge-edge
+    object: rock
+    effectors:
+    - ../effectors/half_cylinder.yaml
+    - ../effectors/half_cylinder.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: spindle-vv-cups-1cm
+    type: vertex-vertex
+    object: spindle
+    effectors:
+    - ../effectors/hemispherical_cup.yaml
+    - ../effectors/hemispherical_cup.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: cone-vf-cup-1cm
+    type: vertex-face
+    object: cone
+    effectors:
+    - ../effectors/hemispherical_cup.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: spindle-vv-cups-1mm
+    type: vertex-vertex
+    object: spindle
+    effectors:
+    - ../effectors/hemispherical_cup.yaml
+    - ../effectors/hemispherical_cup.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: cone-vf-cup-1mm
+    type: vertex-face
+    object: cone
+    effectors:
+    - ../effectors/hemispherical_cup.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+cages:
+- name: tetrahedron-vv-1cm
+  type: vertex-vertex
+  object: tetrahedron
+  search: sweep
+  separations:
+  - 0.058436596197
+  - 0.068436596197
+  - 0.078436596197
+  - 0.088436596197
+  - 0.098436596197
+  - 0.108436596197
+  - 0.118436596197
+  - 0.128436596197
+  tolerance: 0.00109375
+  contact_separation: 0.05843659619683032
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: dddfccbac022db37
+- name: tetrahedron-vv-1mm
+  type: vertex-vertex
+  object: tetrahedron
+  search: bisect
+  separations:
+  - 0.058436596197
+  - 0.068436596197
+  - 0.078436596197
+  - 0.088436596197
+  - 0.098436596197
+  - 0.108436596197
+  - 0.118436596197
+  - 0.128436596197
+  tolerance: 0.001
+  contact_separation: 0.05843659619683032
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 7ff9bdb220041a47
+- name: tetrahedron-vf-1cm
+  type: vertex-face
+  object: tetrahedron
+  search: sweep
+  separations:
+  - 0.019840385488
+  - 0.029840385488
+  - 0.039840385488
+  - 0.049840385488
+  - 0.059840385488
+  - 0.069840385488
+  - 0.079840385488
+  - 0.089840385488
+  tolerance: 0.00109375
+  contact_separation: 0.019840385488341446
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: ce991c23c5a2816b
+- name: tetrahedron-vf-1mm
+  type: vertex-face
+  object: tetrahedron
+  search: bisect
+  separations:
+  - 0.019840385488
+  - 0.029840385488
+  - 0.039840385488
+  - 0.049840385488
+  - 0.059840385488
+  - 0.069840385488
+  - 0.079840385488
+  - 0.089840385488
+  tolerance: 0.001
+  contact_separation: 0.019840385488341446
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 0276675deccb095e
+- name: tetrahedron-ee-1cm
+  type: edge-edge
+  object: tetrahedron
+  search: sweep
+  separations:
+  - 0.070738719211
+  - 0.080738719211
+  - 0.090738719211
+  - 0.100738719211
+  - 0.110738719211
+  - 0.120738719211
+  - 0.130738719211
+  - 0.140738719211
+  tolerance: 0.00109375
+  contact_separation: 0.07073871921140498
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 232ea6c0de710680
+- name: tetrahedron-ee-1mm
+  type: edge-edge
+  object: tetrahedron
+  search: bisect
+  separations:
+  - 0.070738719211
+  - 0.080738719211
+  - 0.090738719211
+  - 0.100738719211
+  - 0.110738719211
+  - 0.120738719211
+  - 0.130738719211
+  - 0.140738719211
+  tolerance: 0.001
+  contact_separation: 0.07073871921140498
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 032f7188badbda62
+- name: box-vv-1cm
+  type: vertex-vertex
+  object: box
+  search: sweep
+  separations:
+  - 0.129531686509
+  - 0.139531686509
+  - 0.149531686509
+  - 0.159531686509
+  - 0.169531686509
+  - 0.179531686509
+  - 0.189531686509
+  - 0.199531686509
+  tolerance: 0.00109375
+  contact_separation: 0.12953168650924285
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: dceb8b7d1e2be895
+- name: box-vv-1mm
+  type: vertex-vertex
+  object: box
+  search: bisect
+  separations:
+  - 0.129531686509
+  - 0.139531686509
+  - 0.149531686509
+  - 0.159531686509
+  - 0.169531686509
+  - 0.179531686509
+  - 0.189531686509
+  - 0.199531686509
+  tolerance: 0.001
+  contact_separation: 0.12953168650924285
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 26b3737730cf24b1
+- name: cone-vv-1cm
+  type: vertex-vertex
+  object: cone
+  search: sweep
+  separations:
+  - 0.059174334305
+  - 0.069174334305
+  - 0.079174334305
+  - 0.089174334305
+  - 0.099174334305
+  - 0.109174334305
+  - 0.119174334305
+  - 0.129174334305
+  tolerance: 0.00109375
+  contact_separation: 0.05917433430469863
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: f4e75c17f75b5ad5
+- name: cone-vv-1mm
+  type: vertex-vertex
+  object: cone
+  search: bisect
+  separations:
+  - 0.059174334305
+  - 0.069174334305
+  - 0.079174334305
+  - 0.089174334305
+  - 0.099174334305
+  - 0.109174334305
+  - 0.119174334305
+  - 0.129174334305
+  tolerance: 0.001
+  contact_separation: 0.05917433430469863
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 7865614d866b8d32
+- name: cone-vf-1cm
+  type: vertex-face
+  object: cone
+  search: sweep
+  separations:
+  - 0.10000000149
+  - 0.11000000149
+  - 0.12000000149
+  - 0.13000000149
+  - 0.14000000149
+  - 0.15000000149
+  - 0.16000000149
+  - 0.17000000149
+  tolerance: 0.00109375
+  contact_separation: 0.10000000149011612
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 9aa2f34615a7f6ac
+- name: cone-vf-1mm
+  type: vertex-face
+  object: cone
+  search: bisect
+  separations:
+  - 0.10000000149
+  - 0.11000000149
+  - 0.12000000149
+  - 0.13000000149
+  - 0.14000000149
+  - 0.15000000149
+  - 0.16000000149
+  - 0.17000000149
+  tolerance: 0.001
+  contact_separation: 0.10000000149011612
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 1eae73b96ebedcaf
+- name: cone_like-vv-1cm
+  type: vertex-vertex
+  object: cone_like
+  search: sweep
+  separations:
+  - 0.060727858347
+  - 0.070727858347
+  - 0.080727858347
+  - 0.090727858347
+  - 0.100727858347
+  - 0.110727858347
+  - 0.120727858347
+  - 0.130727858347
+  tolerance: 0.00109375
+  contact_separation: 0.060727858347438185
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: b91494265a4974a5
+- name: cone_like-vv-1mm
+  type: vertex-vertex
+  object: cone_like
+  search: bisect
+  separations:
+  - 0.060727858347
+  - 0.070727858347
+  - 0.080727858347
+  - 0.090727858347
+  - 0.100727858347
+  - 0.110727858347
+  - 0.120727858347
+  - 0.130727858347
+  tolerance: 0.001
+  contact_separation: 0.060727858347438185
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 348e520ff5c3b204
+- name: cone_like-vf-1cm
+  type: vertex-face
+  object: cone_like
+  search: sweep
+  separations:
+  - 0.034365454635
+  - 0.044365454635
+  - 0.054365454635
+  - 0.064365454635
+  - 0.074365454635
+  - 0.084365454635
+  - 0.094365454635
+  - 0.104365454635
+  tolerance: 0.00109375
+  contact_separation: 0.03436545463463507
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 77c21b8ade798384
+- name: cone_like-vf-1mm
+  type: vertex-face
+  object: cone_like
+  search: bisect
+  separations:
+  - 0.034365454635
+  - 0.044365454635
+  - 0.054365454635
+  - 0.064365454635
+  - 0.074365454635
+  - 0.084365454635
+  - 0.094365454635
+  - 0.104365454635
+  tolerance: 0.001
+  contact_separation: 0.03436545463463507
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 0481d0a1d0ace955
+- name: cone_like-ee-1cm
+  type: edge-edge
+  object: cone_like
+  search: sweep
+  separations:
+  - 0.082110374651
+  - 0.092110374651
+  - 0.102110374651
+  - 0.112110374651
+  - 0.122110374651
+  - 0.132110374651
+  - 0.142110374651
+  - 0.152110374651
+  tolerance: 0.00109375
+  contact_separation: 0.08211037465056073
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: ff07cbfeca25a7f9
+- name: cone_like-ee-1mm
+  type: edge-edge
+  object: cone_like
+  search: bisect
+  separations:
+  - 0.082110374651
+  - 0.092110374651
+  - 0.102110374651
+  - 0.112110374651
+  - 0.122110374651
+  - 0.132110374651
+  - 0.142110374651
+  - 0.152110374651
+  tolerance: 0.001
+  contact_separation: 0.08211037465056073
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 1edcc9984856c5b7
+- name: spindle-vv-1cm
+  type: vertex-vertex
+  object: spindle
+  search: sweep
+  separations:
+  - 0.140000000596
+  - 0.150000000596
+  - 0.160000000596
+  - 0.170000000596
+  - 0.180000000596
+  - 0.190000000596
+  - 0.200000000596
+  - 0.210000000596
+  tolerance: 0.00109375
+  contact_separation: 0.14000000059604645
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: eb72b0d6dfc2216b
+- name: spindle-vv-1mm
+  type: vertex-vertex
+  object: spindle
+  search: bisect
+  separations:
+  - 0.140000000596
+  - 0.150000000596
+  - 0.160000000596
+  - 0.170000000596
+  - 0.180000000596
+  - 0.190000000596
+  - 0.200000000596
+  - 0.210000000596
+  tolerance: 0.001
+  contact_separation: 0.14000000059604645
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: fe37d8438d0290bd
+- name: rock-vv-1cm
+  type: vertex-vertex
+  object: rock
+  search: sweep
+  separations:
+  - 0.058440321286
+  - 0.068440321286
+  - 0.078440321286
+  - 0.088440321286
+  - 0.098440321286
+  - 0.108440321286
+  - 0.118440321286
+  - 0.128440321286
+  tolerance: 0.00109375
+  contact_separation: 0.05844032128620866
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 106a107896c8832a
+- name: rock-vv-1mm
+  type: vertex-vertex
+  object: rock
+  search: bisect
+  separations:
+  - 0.058440321286
+  - 0.068440321286
+  - 0.078440321286
+  - 0.088440321286
+  - 0.098440321286
+  - 0.108440321286
+  - 0.118440321286
+  - 0.128440321286
+  tolerance: 0.001
+  contact_separation: 0.05844032128620866
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 2e8ae3bdf560389f
+- name: rock-vf-1cm
+  type: vertex-face
+  object: rock
+  search: sweep
+  separations:
+  - 0.076133232846
+  - 0.086133232846
+  - 0.096133232846
+  - 0.106133232846
+  - 0.116133232846
+  - 0.126133232846
+  - 0.136133232846
+  - 0.146133232846
+  tolerance: 0.00109375
+  contact_separation: 0.07613323284645897
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: aad541ddd6642edb
+- name: rock-vf-1mm
+  type: vertex-face
+  object: rock
+  search: bisect
+  separations:
+  - 0.076133232846
+  - 0.086133232846
+  - 0.096133232846
+  - 0.106133232846
+  - 0.116133232846
+  - 0.126133232846
+  - 0.136133232846
+  - 0.146133232846
+  tolerance: 0.001
+  contact_separation: 0.07613323284645897
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 1fd4d091bc43ae18
+- name: rock-ee-1cm
+  type: edge-edge
+  object: rock
+  search: sweep
+  separations:
+  - 0.118082139266
+  - 0.128082139266
+  - 0.138082139266
+  - 0.148082139266
+  - 0.158082139266
+  - 0.168082139266
+  - 0.178082139266
+  - 0.188082139266
+  tolerance: 0.00109375
+  contact_separation: 0.11808213926625327
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 6dce40e2625d0624
+- name: rock-ee-1mm
+  type: edge-edge
+  object: rock
+  search: bisect
+  separations:
+  - 0.118082139266
+  - 0.128082139266
+  - 0.138082139266
+  - 0.148082139266
+  - 0.158082139266
+  - 0.168082139266
+  - 0.178082139266
+  - 0.188082139266
+  tolerance: 0.001
+  contact_separation: 0.11808213926625327
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 3fcc6dd7a6632a72
+- name: spindle-vv-cups-1cm
+  type: vertex-vertex
+  object: spindle
+  search: sweep
+  separations:
+  - 0.140000000596
+  - 0.150000000596
+  - 0.160000000596
+  - 0.170000000596
+  - 0.180000000596
+  - 0.190000000596
+  - 0.200000000596
+  - 0.210000000596
+  tolerance: 0.00109375
+  contact_separation: 0.14000000059604645
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 2fa45a9fd856f7bf
+- name: cone-vf-cup-1cm
+  type: vertex-face
+  object: cone
+  search: sweep
+  separations:
+  - 0.10000000149
+  - 0.11000000149
+  - 0.12000000149
+  - 0.13000000149
+  - 0.14000000149
+  - 0.15000000149
+  - 0.16000000149
+  - 0.17000000149
+  tolerance: 0.00109375
+  contact_separation: 0.10000000149011612
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 8ede77973aa49fa5
+- name: spindle-vv-cups-1mm
+  type: vertex-vertex
+  object: spindle
+  search: bisect
+  separations:
+  - 0.140000000596
+  - 0.150000000596
+  - 0.160000000596
+  - 0.170000000596
+  - 0.180000000596
+  - 0.190000000596
+  - 0.200000000596
+  - 0.210000000596
+  tolerance: 0.001
+  contact_separation: 0.14000000059604645
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 6d2c60c392141681
+- name: cone-vf-cup-1mm
+  type: vertex-face
+  object: cone
+  search: bisect
+  separations:
+  - 0.10000000149
+  - 0.11000000149
+  - 0.12000000149
+  - 0.13000000149
+  - 0.14000000149
+  - 0.15000000149
+  - 0.16000000149
+  - 0.17000000149
+  tolerance: 0.001
+  contact_separation: 0.10000000149011612
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: b1ba125b0395c45d

@@ -1,0 +1,174 @@
+"""Antipodal element pairs (Algorithm 1) and the curved-effector cages built on them."""
+
+from collections import Counter
+
+import numpy as np
+import pytest
+import trimesh
+
+from cageplan.cages.pairs import cup_pair_caged_max
+from cageplan.cli import main
+from cageplan.config import load_config
+from cageplan.geometry.hull import element_pairs
+from cageplan.geometry.transforms import matrix_to_quat
+from cageplan.query import QuerySettings, Verdict, run_query
+from cageplan.scene import Scene
+from cageplan.world import CollisionWorld
+from conftest import REPO
+
+A = 0.1  # edge of the regular tetrahedron and of the prism's triangle
+
+
+def summary(points):
+    pairs = element_pairs(points)
+    return pairs, Counter(p.kind for p in pairs), {
+        kind: sorted({round(p.separation, 9) for p in pairs if p.kind == kind}) for kind in {p.kind for p in pairs}
+    }
+
+
+def test_box_pairs():
+    _, counts, seps = summary(trimesh.creation.box(extents=[0.3, 0.2, 0.1]).vertices)
+    assert counts == {"vertex-vertex": 4, "face-face": 3}  # body diagonals; widths are face-face
+    assert seps["vertex-vertex"] == [round(np.sqrt(0.3**2 + 0.2**2 + 0.1**2), 9)]
+    assert seps["face-face"] == [0.1, 0.2, 0.3]
+
+
+def test_regular_tetrahedron_pairs():
+    vertices = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]]) * A / (2 * np.sqrt(2))
+    _, counts, seps = summary(vertices)
+    assert counts == {"vertex-vertex": 6, "vertex-face": 4, "edge-edge": 3}
+    assert seps["vertex-vertex"] == [round(A, 9)]  # every edge is a double normal
+    assert seps["vertex-face"] == [round(A * np.sqrt(2 / 3), 9)]  # the height
+    assert seps["edge-edge"] == [round(A / np.sqrt(2), 9)]  # opposite edges
+
+
+def test_triangular_prism_pairs():
+    triangle = np.array([[0, 0], [A, 0], [A / 2, A * np.sqrt(3) / 2]])
+    length = 0.15
+    vertices = np.vstack([np.column_stack([triangle, np.zeros(3)]), np.column_stack([triangle, np.full(3, length)])])
+    _, counts, seps = summary(vertices)
+    # a vertex of one end with each other vertex of the other end
+    assert counts == {"vertex-vertex": 6, "edge-face": 3, "face-face": 1}
+    assert seps["vertex-vertex"] == [round(np.hypot(A, length), 9)]
+    assert seps["edge-face"] == [round(A * np.sqrt(3) / 2, 9)]  # side face vs the opposite lateral edge
+    assert seps["face-face"] == [round(length, 9)]
+
+
+def test_cone_pairs():
+    radius, height, sections = 0.05, 0.12, 16
+    _, counts, seps = summary(trimesh.creation.cone(radius=radius, height=height, sections=sections).vertices)
+    # apex to every rim vertex (the cone is taller than wide) and the 8 rim diameters
+    assert counts == {"vertex-vertex": 16 + 8, "vertex-face": 1, "edge-face": 16}
+    assert seps["vertex-vertex"] == [round(2 * radius, 9), round(np.hypot(radius, height), 9)]
+    assert seps["vertex-face"] == [round(height, 9)]  # apex over the base
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_pairs_agree_with_brute_force_diameter_and_width(seed):
+    rng = np.random.default_rng(seed)
+    points = rng.normal(size=(40, 3)) * [1.0, 0.6, 0.3]
+    pairs = element_pairs(points)
+    hull = trimesh.convex.convex_hull(points).vertices
+    diameter = max(np.linalg.norm(hull[:, None] - hull[None], axis=2).ravel())
+    assert max(p.separation for p in pairs if p.kind == "vertex-vertex") == pytest.approx(diameter, rel=1e-9)
+    directions = rng.normal(size=(200_000, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    projections = hull @ directions.T
+    sampled_width = (projections.max(axis=0) - projections.min(axis=0)).min()
+    pair_width = min(p.separation for p in pairs if p.kind != "vertex-vertex")
+    assert pair_width <= sampled_width + 1e-12  # pairs find the exact minimum ...
+    assert pair_width == pytest.approx(sampled_width, rel=2e-3)  # ... that sampling approaches
+
+
+def test_labels_are_frames_on_the_hull_with_inward_normals():
+    rng = np.random.default_rng(5)
+    points = rng.normal(size=(30, 3))
+    centre = trimesh.convex.convex_hull(points).centroid
+    for pair in element_pairs(points):
+        a, b = pair.labels
+        for label in (a, b):
+            rotation = label.frame[:3, :3]
+            assert rotation.T @ rotation == pytest.approx(np.eye(3), abs=1e-12)
+            assert np.linalg.det(rotation) == pytest.approx(1.0)
+            assert label.frame[:3, 2] == pytest.approx(label.normal)
+            assert label.normal @ (centre - label.point) > 0  # points into the object
+        assert np.linalg.norm(b.point - a.point) == pytest.approx(pair.separation)
+        assert a.normal == pytest.approx(-b.normal)
+
+
+def test_pairs_command_prints_the_table(capsys):
+    assert main(["pairs", str(REPO / "objects" / "tetrahedron.stl"), "--kind", "edge-edge"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("tetrahedron.stl: 4 vertices; pairs: 6 vertex-vertex, 4 vertex-face, 3 edge-edge (")
+    assert [line.split()[:3] for line in out[2:]] == [["edge-edge", str(i), "0.0707107"] for i in range(3)]
+
+
+def test_cup_pair_bound_formula():
+    # equal cups: s < 2 rho + sqrt(d (d - 2 rho))
+    assert cup_pair_caged_max(0.14, 0.03, 0.03) == pytest.approx(0.06 + np.sqrt(0.14 * 0.08))
+    assert cup_pair_caged_max(0.05, 0.03, 0.03) is None  # vertices closer than two radii: no bound
+
+
+CAGES = f"""
+units: m
+planner: {{time_limit: 0.5, trials: 1, seed: 1}}
+definitions:
+  - &ring {REPO / 'effectors' / 'torus_ring.yaml'}
+  - &plate {REPO / 'effectors' / 'plate.yaml'}
+  - &trough {REPO / 'effectors' / 'half_cylinder.yaml'}
+  - &cup {REPO / 'effectors' / 'hemispherical_cup.yaml'}
+objects:
+  tetrahedron: {{mesh: {REPO / 'objects' / 'tetrahedron.stl'}}}
+  cone: {{mesh: {REPO / 'objects' / 'cone.stl'}}}
+  spindle: {{mesh: {REPO / 'objects' / 'spindle.stl'}}}
+cages:
+  - {{name: vv, type: vertex-vertex, object: tetrahedron, object_pose: POSE, effectors: [*ring, *ring], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+  - {{name: vf, type: vertex-face, object: tetrahedron, object_pose: POSE, effectors: [*cup, *plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+  - {{name: ee, type: edge-edge, object: tetrahedron, object_pose: POSE, effectors: [*trough, *trough], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+  - {{name: cone-cup, type: vertex-face, object: cone, object_pose: POSE, effectors: [*cup, *plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+  - {{name: spindle-cups, type: vertex-vertex, object: spindle, object_pose: POSE, effectors: [*cup, *cup], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+"""
+MOVED = "{position: [0.3, -0.2, 0.5], rpy: [30, -50, 110]}"
+
+
+def cages(write_config, pose="{position: [0, 0, 0]}"):
+    return {c.name: c for c in load_config(write_config(CAGES.replace("POSE", pose))).cages}
+
+
+def test_effectors_touch_their_elements_at_contact_separation_for_any_pose(write_config):
+    still, moved = cages(write_config), cages(write_config, MOVED)
+    for name, cage in moved.items():
+        family = cage.family
+        assert family.contact_separation == pytest.approx(still[name].family.contact_separation, abs=1e-6)
+        assert cage.separation.values[0] == pytest.approx(family.contact_separation)
+        scene = family.scene(family.contact_separation)
+        position, quat = scene.object.pose[:3, 3], matrix_to_quat(scene.object.pose[:3, :3])
+        for body in scene.effectors:
+            # touching: the object eroded by 1 um clears the effector, by less than 3 um
+            alone = Scene(scene.object, (body,), (), scene.separation)
+            clearance = CollisionWorld(alone, contact=1e-6).clearance(position, quat)
+            assert 0.0 < clearance < 3e-6, (name, body.name, clearance)
+        # 2 mm further apart (1 mm back-off each, along axes inclined to the faces), nothing touches
+        apart = family.scene(family.contact_separation + 0.002)
+        assert CollisionWorld(apart).clearance(position, quat) > 1e-4
+
+
+def test_cup_on_cone_apex_is_caged_at_contact_and_escapes_above(write_config):
+    cage = cages(write_config)["cone-cup"]
+    contact = cage.family.contact_separation
+    assert contact == pytest.approx(0.1, abs=1e-6)  # the cup sits on the apex: the pair's length
+    for planner in ("RRT", "RRTConnect"):
+        result = run_query(cage.family.scene(contact), QuerySettings(planner=planner, time_limit=1.0, seed=4))
+        assert result.verdict is Verdict.NO_ESCAPE_FOUND
+    above = run_query(cage.family.scene(contact + 0.05), QuerySettings(planner="RRT", time_limit=3.0, seed=4))
+    assert above.verdict is Verdict.ESCAPED  # escape_min > contact_separation
+
+
+def test_no_escape_below_the_analytic_cup_bound(write_config):
+    family = cages(write_config, MOVED)["spindle-cups"].family
+    bound = family.analytic["analytic_caged_max"]
+    assert family.contact_separation == pytest.approx(0.14, abs=1e-6)
+    assert bound == pytest.approx(cup_pair_caged_max(0.14, 0.03, 0.03), abs=1e-9)
+    for planner in ("RRT", "RRTConnect", "KPIECE1"):
+        result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=5))
+        assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner
