@@ -37,6 +37,27 @@ def _parser() -> argparse.ArgumentParser:
     pairs.add_argument("--kind", choices=["vertex-vertex", "vertex-face", "edge-edge", "edge-face", "face-face"], help="only this kind")
     pairs.add_argument("--json", action="store_true", help="JSON with contact frames instead of a table")
     pairs.add_argument("-v", "--verbose", action="count", default=0)
+
+    fourpin = sub.add_parser("fourpin", help="four-pin binary-gripper analysis of a workpiece lying on the table")
+    fourpin_sub = fourpin.add_subparsers(dest="fourpin_command", metavar="ANALYSIS", required=True)
+    for name, text in (
+        ("width", "projection width w(roll, pitch): CSV and heat map"),
+        ("region", "caging region w > g over roll x pitch (and the full roll x pitch x yaw x offset grid)"),
+        ("place", "ranked pin placements and the attractive (squeeze-stop) region"),
+    ):
+        command = fourpin_sub.add_parser(name, help=text)
+        command.add_argument("mesh", type=Path, help="workpiece mesh, lying on the table (z up)")
+        command.add_argument("--scale", type=float, default=1.0)
+        command.add_argument("--out", type=Path, default=None, help="output folder (default results/fourpin/<mesh stem>/)")
+        command.add_argument("--tilt", type=float, default=30.0, help="roll and pitch range +-TILT degrees")
+        command.add_argument("--steps", type=int, default=50, help="grid cells per angle (the paper: 50)")
+        if name != "width":
+            command.add_argument("--opening", type=float, required=True, help="opening a between pins 1 and 3")
+            command.add_argument("--ratio", type=float, default=1.0, help="b / a (pins 2-4 over pins 1-3)")
+            command.add_argument("--pin-radius", type=float, default=0.003)
+            command.add_argument("--yaws", type=int, default=20, help="gripper yaws of the placement grid (paper: 20)")
+            command.add_argument("--offsets", type=int, default=20, help="gripper offsets of the placement grid (paper: 20)")
+        command.add_argument("-v", "--verbose", action="count", default=0)
     return parser
 
 
@@ -61,6 +82,10 @@ def main(argv=None) -> int:
             return verify(args)
         if args.command == "pairs":
             return list_pairs(args)
+        if args.command == "fourpin":
+            from .report.four_pin import run_fourpin
+
+            return run_fourpin(args, sys.stdout)
     except ConfigError as exc:
         sys.stderr.write(f"error: {exc}\n")
         return EXIT_CONFIG

@@ -6,6 +6,14 @@ box:
   faces: 12
   file: box.stl
   hull_vertices: 8
+bracket:
+  extents_m:
+  - 0.05
+  - 0.03
+  - 0.03
+  faces: 26
+  file: bracket.stl
+  hull_vertices: 10
 cone:
   extents_m:
   - 0.08
@@ -22,6 +30,30 @@ cone_like:
   faces: 64
   file: cone_like.stl
   hull_vertices: 34
+gear:
+  extents_m:
+  - 0.05993
+  - 0.05993
+  - 0.01
+  faces: 1088
+  file: gear.stl
+  hull_vertices: 80
+hex_nut:
+  extents_m:
+  - 0.01663
+  - 0.017
+  - 0.008
+  faces: 1072
+  file: hex_nut.stl
+  hull_vertices: 24
+piston:
+  extents_m:
+  - 0.08
+  - 0.08
+  - 0.07
+  faces: 7014
+  file: piston.stl
+  hull_vertices: 861
 rock:
   extents_m:
   - 0.13303

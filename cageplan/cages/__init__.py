@@ -4,7 +4,7 @@ Each builder module exposes ``keys`` (its extra config keys), ``required``
 and ``build(problems, path, raw, obj, object_pose, environment)``.
 """
 
-from . import custom, ring
+from . import custom, four_pin, ring
 from .pairs import PairCageType
 
 #: type name -> builder module
@@ -14,4 +14,5 @@ CAGE_TYPES = {
     "vertex-vertex": PairCageType("vertex-vertex"),
     "vertex-face": PairCageType("vertex-face"),
     "edge-edge": PairCageType("edge-edge"),
+    "four-pin": four_pin,
 }

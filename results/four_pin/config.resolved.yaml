@@ -1,0 +1,424 @@
+source: examples/four_pin.yaml
+units: m
+raw:
+  units: m
+  planner:
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+  definitions:
+  - ../effectors/four_pin_gripper.yaml
+  objects:
+    hex_nut:
+      mesh: ../objects/hex_nut.stl
+    block:
+      primitive:
+        type: box
+        extents:
+        - 0.02
+        - 0.014
+        - 0.008
+    gear:
+      mesh: ../objects/gear.stl
+    bracket:
+      mesh: ../objects/bracket.stl
+    piston:
+      mesh: ../objects/piston.stl
+  cages:
+  - name: hex_nut-roll0
+    type: four-pin
+    object: hex_nut
+    object_pose:
+      rpy:
+      - 0
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.0272
+      - 0.0304
+      - 0.032
+      - 0.0336
+      - 0.0368
+      - 0.0416
+  - name: hex_nut-roll20
+    type: four-pin
+    object: hex_nut
+    object_pose:
+      rpy:
+      - 20
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.0272
+      - 0.0304
+      - 0.032
+      - 0.0336
+      - 0.0368
+      - 0.0416
+  - name: block-roll0
+    type: four-pin
+    object: block
+    object_pose:
+      rpy:
+      - 0
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.024
+      - 0.0269
+      - 0.0283
+      - 0.0297
+      - 0.0325
+      - 0.0368
+  - name: block-roll20
+    type: four-pin
+    object: block
+    object_pose:
+      rpy:
+      - 20
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.024
+      - 0.0269
+      - 0.0283
+      - 0.0297
+      - 0.0325
+      - 0.0368
+  - name: gear-roll0
+    type: four-pin
+    object: gear
+    object_pose:
+      rpy:
+      - 0
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.0789
+      - 0.0882
+      - 0.0928
+      - 0.0975
+      - 0.1068
+      - 0.1207
+  - name: gear-roll20
+    type: four-pin
+    object: gear
+    object_pose:
+      rpy:
+      - 20
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.0789
+      - 0.0882
+      - 0.0928
+      - 0.0975
+      - 0.1068
+      - 0.1207
+  - name: bracket-roll0
+    type: four-pin
+    object: bracket
+    object_pose:
+      rpy:
+      - 0
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.0433
+      - 0.0484
+      - 0.0509
+      - 0.0535
+      - 0.0585
+      - 0.0662
+  - name: bracket-roll20
+    type: four-pin
+    object: bracket
+    object_pose:
+      rpy:
+      - 20
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.0433
+      - 0.0484
+      - 0.0509
+      - 0.0535
+      - 0.0585
+      - 0.0662
+  - name: piston-roll0
+    type: four-pin
+    object: piston
+    object_pose:
+      rpy:
+      - 0
+      - 0
+      - 0
+    gripper_file: ../effectors/four_pin_gripper.yaml
+    separation:
+      values:
+      - 0.1034
+      - 0.1155
+      - 0.1216
+      - 0.1277
+      - 0.1399
+      - 0.1581
+cages:
+- name: hex_nut-roll0
+  type: four-pin
+  object: hex_nut
+  search: sweep
+  separations:
+  - 0.0272
+  - 0.0304
+  - 0.032
+  - 0.0336
+  - 0.0368
+  - 0.0416
+  tolerance: 0.000225
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 98e7d71f73faed14
+- name: hex_nut-roll20
+  type: four-pin
+  object: hex_nut
+  search: sweep
+  separations:
+  - 0.0272
+  - 0.0304
+  - 0.032
+  - 0.0336
+  - 0.0368
+  - 0.0416
+  tolerance: 0.000225
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 0c443762ad7faab7
+- name: block-roll0
+  type: four-pin
+  object: block
+  search: sweep
+  separations:
+  - 0.024
+  - 0.0269
+  - 0.0283
+  - 0.0297
+  - 0.0325
+  - 0.0368
+  tolerance: 0.00019999999999999998
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 29b5d4368278a859
+- name: block-roll20
+  type: four-pin
+  object: block
+  search: sweep
+  separations:
+  - 0.024
+  - 0.0269
+  - 0.0283
+  - 0.0297
+  - 0.0325
+  - 0.0368
+  tolerance: 0.00019999999999999998
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: d29970987bb11c81
+- name: gear-roll0
+  type: four-pin
+  object: gear
+  search: sweep
+  separations:
+  - 0.0789
+  - 0.0882
+  - 0.0928
+  - 0.0975
+  - 0.1068
+  - 0.1207
+  tolerance: 0.0006531250000000001
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 28623c3eea49dc74
+- name: gear-roll20
+  type: four-pin
+  object: gear
+  search: sweep
+  separations:
+  - 0.0789
+  - 0.0882
+  - 0.0928
+  - 0.0975
+  - 0.1068
+  - 0.1207
+  tolerance: 0.0006531250000000001
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: f76444f41e5b28e4
+- name: bracket-roll0
+  type: four-pin
+  object: bracket
+  search: sweep
+  separations:
+  - 0.0433
+  - 0.0484
+  - 0.0509
+  - 0.0535
+  - 0.0585
+  - 0.0662
+  tolerance: 0.00035781249999999995
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: a05bdce16a838e7d
+- name: bracket-roll20
+  type: four-pin
+  object: bracket
+  search: sweep
+  separations:
+  - 0.0433
+  - 0.0484
+  - 0.0509
+  - 0.0535
+  - 0.0585
+  - 0.0662
+  tolerance: 0.00035781249999999995
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: f4c611c854c01c64
+- name: piston-roll0
+  type: four-pin
+  object: piston
+  search: sweep
+  separations:
+  - 0.1034
+  - 0.1155
+  - 0.1216
+  - 0.1277
+  - 0.1399
+  - 0.1581
+  tolerance: 0.0008546874999999998
+  contact_separation: null
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 1.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 1817908bab5761e6
