@@ -52,23 +52,37 @@ class EffectorSpec:
     offset: np.ndarray | None = None
 
 
+def read_definition_file(problems: Problems, key: str, value, what: str = "effector") -> tuple[Path, dict] | None:
+    """Read the YAML file named by config key ``key`` (a path relative to the config).
+
+    Returns
+    -------
+    (path, raw) or None
+        ``None`` after reporting a missing, unreadable or malformed file.
+    """
+    if not isinstance(value, str) or not value:
+        problems.add(key, f"must be the path of a {what} file, got {value!r}")
+        return None
+    path = (problems.base_dir / value).resolve()
+    if not path.is_file():
+        problems.add(key, f"{what} file not found: {path}")
+        return None
+    try:
+        return path, read_yaml(path)
+    except ConfigError as exc:
+        problems.add(key, "; ".join(exc.problems))
+        return None
+
+
 def load_effector(problems: Problems, key: str, value) -> EffectorSpec | None:
     """Load the effector file named by config key ``key`` (path relative to the config).
 
     Problems inside the file are reported with the file's name and key path.
     """
-    if not isinstance(value, str) or not value:
-        problems.add(key, f"must be an effector file path, got {value!r}")
+    loaded = read_definition_file(problems, key, value)
+    if loaded is None:
         return None
-    path = (problems.base_dir / value).resolve()
-    if not path.is_file():
-        problems.add(key, f"effector file not found: {path}")
-        return None
-    try:
-        raw = read_yaml(path)
-    except ConfigError as exc:
-        problems.add(key, "; ".join(exc.problems))
-        return None
+    path, raw = loaded
     inner = Problems(path.parent)
     inner.mapping("", raw, EFFECTOR_KEYS)
     shape, kind, params, offset = None, "shape", None, np.eye(4)

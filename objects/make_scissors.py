@@ -72,24 +72,16 @@ def scissors(opening_deg: float):
 
 
 def main() -> None:
-    import yaml
+    from catalog_entries import describe, update_catalog
 
-    catalog_path = HERE / "catalog.yaml"
-    catalog = yaml.safe_load(catalog_path.read_text()) if catalog_path.is_file() else {}
+    entries = {}
     for name, opening in (("scissors_closed", 0.0), ("scissors_open", 12.0)):
         mesh = scissors(opening)
         assert mesh.is_watertight, name
         mesh.export(HERE / f"{name}.stl")
-        catalog[name] = {
-            "file": f"{name}.stl",
-            "faces": int(len(mesh.faces)),
-            "hull_vertices": int(len(mesh.convex_hull.vertices)),
-            "extents_m": [round(float(e), 5) for e in mesh.extents],
-            "opening_deg": opening,
-            "band_thickness_m": BAND,
-        }
+        entries[name] = describe(name, mesh, opening_deg=opening, band_thickness_m=BAND)
         print(f"{name}: {len(mesh.faces)} faces, extents {np.round(mesh.extents, 4)}, genus {1 - mesh.euler_number // 2}")
-    catalog_path.write_text(yaml.safe_dump(catalog, sort_keys=True))
+    update_catalog(entries)
 
 
 if __name__ == "__main__":

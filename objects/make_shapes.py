@@ -16,7 +16,6 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
-import yaml
 
 HERE = Path(__file__).resolve().parent
 
@@ -67,21 +66,15 @@ def main() -> None:
         "spindle": spindle(),
         "rock": rock(),
     }
-    catalog = {}
+    from catalog_entries import describe, update_catalog
+
+    entries = {}
     for name, mesh in meshes.items():
         assert mesh.is_watertight, name
         mesh.export(HERE / f"{name}.stl")
-        hull = mesh.convex_hull
-        catalog[name] = {
-            "file": f"{name}.stl",
-            "faces": int(len(mesh.faces)),
-            "hull_vertices": int(len(hull.vertices)),
-            "extents_m": [round(float(e), 5) for e in mesh.extents],
-        }
-        print(name, catalog[name])
-    existing = yaml.safe_load((HERE / "catalog.yaml").read_text()) if (HERE / "catalog.yaml").is_file() else {}
-    existing.update(catalog)
-    (HERE / "catalog.yaml").write_text(yaml.safe_dump(existing, sort_keys=True))
+        entries[name] = describe(name, mesh)
+        print(name, entries[name])
+    update_catalog(entries)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,6 @@ from pathlib import Path
 import numpy as np
 import shapely
 import trimesh
-import yaml
 
 HERE = Path(__file__).resolve().parent
 
@@ -100,20 +99,16 @@ def bracket(length=0.05, width=0.03, height=0.03, wall=0.005):
 
 
 def main() -> None:
-    catalog_path = HERE / "catalog.yaml"
-    catalog = yaml.safe_load(catalog_path.read_text()) if catalog_path.is_file() else {}
+    from catalog_entries import describe, update_catalog
+
+    entries = {}
     for name, mesh in (("hex_nut", hex_nut()), ("piston", piston()), ("gear", gear()), ("bracket", bracket())):
         mesh.apply_translation([0, 0, -mesh.bounds[0, 2]])
         assert mesh.is_watertight, name
         mesh.export(HERE / f"{name}.stl")
-        catalog[name] = {
-            "file": f"{name}.stl",
-            "faces": int(len(mesh.faces)),
-            "hull_vertices": int(len(mesh.convex_hull.vertices)),
-            "extents_m": [round(float(e), 5) for e in mesh.extents],
-        }
-        print(name, catalog[name])
-    catalog_path.write_text(yaml.safe_dump(catalog, sort_keys=True))
+        entries[name] = describe(name, mesh)
+        print(name, entries[name])
+    update_catalog(entries)
 
 
 if __name__ == "__main__":

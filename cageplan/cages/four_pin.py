@@ -69,21 +69,12 @@ class FourPinFamily(CageFamily):
 
 
 def load_gripper(problems, key, value) -> GripperSpec | None:
-    from ..config import read_yaml
-    from ..errors import ConfigError
+    from ..effectors import read_definition_file
 
-    if not isinstance(value, str):
-        problems.add(key, f"must be a gripper file path, got {value!r}")
+    loaded = read_definition_file(problems, key, value, what="gripper")
+    if loaded is None:
         return None
-    path = (problems.base_dir / value).resolve()
-    if not path.is_file():
-        problems.add(key, f"gripper file not found: {path}")
-        return None
-    try:
-        raw = read_yaml(path)
-    except ConfigError as exc:
-        problems.add(key, "; ".join(exc.problems))
-        return None
+    path, raw = loaded
     before = len(problems.items)
     problems.mapping(key, raw, GRIPPER_KEYS, required=GRIPPER_KEYS[2:])
     values = {k: problems.number(f"{key} ({path.name}).{k}", raw[k], positive=True) for k in GRIPPER_KEYS[2:] if k in raw}
