@@ -1,0 +1,1 @@
+"""Arm planning: robot models, inverse kinematics, joint-space approach, squeeze, trajectories."""
