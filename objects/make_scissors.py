@@ -1,7 +1,7 @@
 """Generate the parametric scissors models (scissors paper, open and closed settings).
 
 Run from the repository root:  python objects/make_scissors.py
-Needs manifold3d for exact mesh unions (``pip install '.[objects]'``).
+Uses manifold3d (a dependency) for exact mesh unions.
 
 Model (metres, lying flat on z = 0, pivot at the origin, blades along +x):
 - two elliptical ring handles of different size, band thickness 6 mm;

@@ -1,6 +1,6 @@
 """Generate the four-pin gripper workpieces (vision-based caging paper) and add them to the catalog.
 
-Run from the repository root:  python objects/make_workpieces.py   (needs manifold3d: pip install '.[objects]')
+Run from the repository root:  python objects/make_workpieces.py
 
 All lie on the table (lowest point at z = 0), in metres:
 - hex_nut.stl: M10-like nut, 17 mm across flats, 8 mm thick, 5 mm bore; the six corners are
