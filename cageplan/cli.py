@@ -38,6 +38,11 @@ def _parser() -> argparse.ArgumentParser:
     pairs.add_argument("--json", action="store_true", help="JSON with contact frames instead of a table")
     pairs.add_argument("-v", "--verbose", action="count", default=0)
 
+    plan = sub.add_parser("plan", help="plan the arm's approach-and-squeeze trajectory for a verified cage")
+    plan.add_argument("plan", type=Path, help="plan YAML (robot, cage reference, effector links, initial configuration)")
+    plan.add_argument("--out", type=Path, default=None, help="output folder (default results/<plan stem>/)")
+    plan.add_argument("-v", "--verbose", action="count", default=0)
+
     fourpin = sub.add_parser("fourpin", help="four-pin binary-gripper analysis of a workpiece lying on the table")
     fourpin_sub = fourpin.add_subparsers(dest="fourpin_command", metavar="ANALYSIS", required=True)
     for name, text in (
@@ -82,6 +87,15 @@ def main(argv=None) -> int:
             return verify(args)
         if args.command == "pairs":
             return list_pairs(args)
+        if args.command == "plan":
+            from .arm.plan import run_plan
+            from .errors import PlanningFailure
+
+            try:
+                return run_plan(args.plan, args.out or Path("results") / args.plan.stem, sys.stdout)
+            except PlanningFailure as exc:
+                sys.stderr.write(f"error: no plan: {exc}\n")
+                return EXIT_CONFIG
         if args.command == "fourpin":
             from .report.four_pin import run_fourpin
 
@@ -94,6 +108,13 @@ def main(argv=None) -> int:
         return EXIT_FAILURE
     except KeyboardInterrupt:
         sys.stderr.write("\ninterrupted: finished rows are saved; rerun with --resume to continue\n")
+        return EXIT_FAILURE
+    except Exception as exc:  # a bug, not a user mistake: say so, keep what was saved
+        log.debug("internal failure", exc_info=True)
+        sys.stderr.write(
+            f"error: internal failure ({type(exc).__name__}: {exc}); finished rows are saved, rerun with --resume; "
+            "-vv shows the traceback\n"
+        )
         return EXIT_FAILURE
     return EXIT_FAILURE
 

@@ -87,5 +87,8 @@ def make_planner(name: str, space_information):
     if problem is not None:
         raise PlannerError(problem)
     from ompl import geometric as og
+    from ompl import util as ou
 
+    if ou.getLogLevel() in (ou.LOG_DEV2, ou.LOG_DEV1, ou.LOG_DEBUG, ou.LOG_INFO, ou.LOG_WARN):
+        ou.setLogLevel(ou.LOG_ERROR)  # OMPL's info lines would mix with cageplan's progress output
     return getattr(og, name)(space_information)

@@ -1,0 +1,202 @@
+"""Joint-space approach: robot links against the scene in FCL, planned with OMPL, re-checked densely."""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import PlanningFailure
+from ..world import fcl_geometries, fcl_transform
+
+log = logging.getLogger(__name__)
+
+#: Joint-space step (rad or m) of the dense re-check of a planned path.
+RECHECK_STEP = 0.005
+
+
+class RobotWorld:
+    """FCL collision checks of a robot's links against static bodies and against each other.
+
+    Parameters
+    ----------
+    robot : RobotModel
+    obstacles : sequence of Body
+        Static bodies (object, table, ...).
+    ignore : set of (link, body) pairs
+        Link-obstacle contacts that are allowed (e.g. fingers touching the object at the squeeze's end).
+    q_reference : (n,) float, optional
+        Link pairs already in contact here are treated as always in contact (mounted parts).
+    """
+
+    def __init__(self, robot, obstacles, ignore=frozenset(), q_reference=None):
+        import fcl
+
+        self._fcl = fcl
+        self.robot = robot
+        self.ignore = set(ignore)
+        self.links = []  # (link name, local pose, CollisionObject)
+        for link, shapes in robot.collisions.items():
+            for shape, local in shapes:
+                for geometry in fcl_geometries(shape):
+                    self.links.append((link, local, fcl.CollisionObject(geometry, fcl.Transform())))
+        self.obstacles = []
+        for body in obstacles:
+            for geometry in fcl_geometries(body.shape):
+                self.obstacles.append((body.name, fcl.CollisionObject(geometry, fcl_transform(body.pose))))
+        adjacent = {(j.parent, j.child) for j in robot.joints} | {(j.child, j.parent) for j in robot.joints}
+        pairs = [
+            (a, b)
+            for a in range(len(self.links))
+            for b in range(a + 1, len(self.links))
+            if self.links[a][0] != self.links[b][0] and (self.links[a][0], self.links[b][0]) not in adjacent
+        ]
+        q_reference = np.zeros(robot.dof) if q_reference is None else q_reference
+        self._place(q_reference)
+        self.self_pairs = [(a, b) for a, b in pairs if not self._collide(self.links[a][2], self.links[b][2])]
+        self.checks = 0
+
+    def _collide(self, a, b) -> bool:
+        return bool(self._fcl.collide(a, b, self._fcl.CollisionRequest(), self._fcl.CollisionResult()))
+
+    def _place(self, q) -> None:
+        poses = self.robot.forward(q)
+        for link, local, obj in self.links:
+            obj.setTransform(fcl_transform(poses[link] @ local))
+
+    def colliding(self, q) -> list[tuple[str, str]]:
+        """All colliding (link, body-or-link) pairs at ``q``."""
+        self._place(q)
+        hits = []
+        for link, _, obj in self.links:
+            for name, obstacle in self.obstacles:
+                if (link, name) not in self.ignore and self._collide(obj, obstacle):
+                    hits.append((link, name))
+        for a, b in self.self_pairs:
+            if self._collide(self.links[a][2], self.links[b][2]):
+                hits.append((self.links[a][0], self.links[b][0]))
+        return hits
+
+    def is_valid(self, q) -> bool:
+        self.checks += 1
+        self._place(q)
+        for link, _, obj in self.links:
+            for name, obstacle in self.obstacles:
+                if (link, name) not in self.ignore and self._collide(obj, obstacle):
+                    return False
+        for a, b in self.self_pairs:
+            if self._collide(self.links[a][2], self.links[b][2]):
+                return False
+        return True
+
+    def distance(self, q, link: str, body: str) -> float:
+        """Distance between one link and one obstacle at ``q``."""
+        self._place(q)
+        request = self._fcl.DistanceRequest()
+        best = np.inf
+        for name_link, _, obj in self.links:
+            if name_link != link:
+                continue
+            for name, obstacle in self.obstacles:
+                if name == body:
+                    best = min(best, self._fcl.distance(obj, obstacle, request, self._fcl.DistanceResult()))
+        return float(best)
+
+
+@dataclass(frozen=True)
+class JointPath:
+    """A checked joint-space path.
+
+    Attributes
+    ----------
+    waypoints : (k, n) float
+    plan_time_s : float
+    checks : int
+    """
+
+    waypoints: np.ndarray
+    plan_time_s: float
+    checks: int
+
+
+def densify(waypoints: np.ndarray, step: float = RECHECK_STEP) -> np.ndarray:
+    """Waypoints with intermediate configurations no farther than ``step`` apart (max norm)."""
+    dense = [waypoints[0]]
+    for a, b in zip(waypoints[:-1], waypoints[1:]):
+        count = max(1, int(np.ceil(np.abs(b - a).max() / step)))
+        dense.extend(a + (b - a) * t for t in np.linspace(0, 1, count + 1)[1:])
+    return np.array(dense)
+
+
+def plan_joint_path(world: RobotWorld, q_start, q_goal, time_limit: float = 2.0, planner: str = "RRTConnect") -> JointPath:
+    """Plan from ``q_start`` to ``q_goal``, simplify, and re-check densely.
+
+    Raises
+    ------
+    PlanningFailure
+        Invalid start or goal (naming the colliding pairs), no exact path in
+        time, or a simplified path that fails the dense re-check.
+    """
+    from ompl import base as ob
+
+    from ..planners import make_planner
+
+    robot = world.robot
+    for label, q in (("start", q_start), ("goal", q_goal)):
+        hits = world.colliding(q)
+        if hits:
+            pairs = ", ".join(f"{a}-{b}" for a, b in hits[:6])
+            raise PlanningFailure(f"approach {label} configuration is in collision: {pairs}")
+    lower, upper = robot.limits()
+    space = ob.RealVectorStateSpace(robot.dof)
+    bounds = ob.RealVectorBounds(robot.dof)
+    for i in range(robot.dof):
+        bounds.setLow(i, float(lower[i]))
+        bounds.setHigh(i, float(upper[i]))
+    space.setBounds(bounds)
+    si = ob.SpaceInformation(space)
+    n = robot.dof
+    values = np.zeros(n)
+
+    def validity(state) -> bool:
+        for i in range(n):
+            values[i] = state[i]
+        return bool(world.is_valid(values))
+
+    si.setStateValidityChecker(validity)
+    extent = float(np.linalg.norm(upper - lower))
+    si.setStateValidityCheckingResolution(min(0.5, RECHECK_STEP * 4 / extent))
+    si.setup()
+
+    def state_of(q):
+        state = si.allocState()
+        for i in range(n):
+            state[i] = float(q[i])
+        return state
+
+    pdef = ob.ProblemDefinition(si)
+    pdef.setStartAndGoalStates(state_of(q_start), state_of(q_goal), 1e-6)
+    algorithm = make_planner(planner, si)
+    algorithm.setProblemDefinition(pdef)
+    algorithm.setup()
+    began = time.perf_counter()
+    checks_before = world.checks
+    algorithm.solve(
+        ob.plannerOrTerminationCondition(
+            ob.timedPlannerTerminationCondition(float(time_limit)), ob.exactSolnPlannerTerminationCondition(pdef)
+        )
+    )
+    if not pdef.hasExactSolution():
+        raise PlanningFailure(f"no collision-free approach path found within {time_limit:g} s ({planner})")
+    from ompl import geometric as og
+
+    path = pdef.getSolutionPath()
+    og.PathSimplifier(si).simplifyMax(path)
+    waypoints = np.array([[path.getState(k)[i] for i in range(n)] for k in range(path.getStateCount())])
+    elapsed = time.perf_counter() - began
+    for q in densify(waypoints):
+        if not world.is_valid(q):
+            raise PlanningFailure(f"simplified approach path fails the dense re-check at {np.round(q, 4).tolist()}")
+    return JointPath(waypoints, elapsed, world.checks - checks_before)

@@ -1,0 +1,341 @@
+"""``cageplan plan plan.yaml``: from a verified cage to an approach-and-squeeze trajectory.
+
+The whole-arm grasping paper's Algorithm 2 (and the scissors paper's insertion):
+
+1. pre-shape: the cage's effector placement at ``s_pre = caged_max - margin``
+   (``caged_max`` from the cage's ``summary.json``), reached by IK;
+2. approach: a joint-space OMPL path from the initial configuration, checked
+   by FCL against the object, the table and the robot itself, simplified and
+   re-checked densely;
+3. squeeze: the separation only decreases, tracked by damped-least-squares
+   IK, until the effectors touch the object; every waypoint keeps
+   ``s <= caged_max``.
+
+Two modes follow the cage type:
+
+- ``ring`` (scissors): the gripper comes down over the handle holes with its
+  fingers spread to the holes' distance, inserts them to the caged fingertip
+  height, then closes the fingers (spread decreasing) until a finger touches
+  the object. The tip height stays at ``s_pre <= caged_max`` throughout.
+- pair cages (``vertex-vertex``, ``vertex-face``, ``edge-edge``): two
+  effector links reach the contact points at ``s_pre`` and then follow
+  them as the separation shrinks to ``contact_separation``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ConfigError, PlanningFailure
+from ..geometry.transforms import pose_matrix
+from .approach import RobotWorld, densify, plan_joint_path
+from .ik import IKTarget, dls_ik
+from .robot import load_robot
+
+log = logging.getLogger(__name__)
+
+PLAN_KEYS = ("robot", "base", "cage", "margin", "initial", "effector_links", "approach_height", "time_limit", "squeeze_steps", "standoff", "ik_restarts")
+
+
+@dataclass
+class Phase:
+    name: str
+    waypoints: np.ndarray
+    seconds: float
+    notes: dict = field(default_factory=dict)
+
+
+def load_plans(path: Path) -> list[dict]:
+    """Validate a plan file: one plan, or ``plans: [...]`` whose entries override the top-level keys."""
+    from ..config import read_yaml
+
+    raw = read_yaml(path)
+    if "plans" not in raw:
+        return [load_plan(path, raw)]
+    entries = raw["plans"]
+    if not isinstance(entries, list) or not entries:
+        raise ConfigError([f"plans: must be a non-empty list of plans, got {entries!r}"], source=str(path))
+    defaults = {k: v for k, v in raw.items() if k != "plans"}
+    plans, problems = [], []
+    for index, entry in enumerate(entries):
+        try:
+            plans.append(load_plan(path, {**defaults, **(entry if isinstance(entry, dict) else {})}))
+        except ConfigError as exc:
+            problems += [f"plans[{index}].{p}" for p in exc.problems]
+    if problems:
+        raise ConfigError(problems, source=str(path))
+    return plans
+
+
+def load_plan(path: Path, raw: dict) -> dict:
+    """Validate one plan's keys; returns the parsed settings dict (raises ConfigError)."""
+    from ..config import Problems, parse_pose
+
+    problems = Problems(path.parent.resolve())
+    problems.mapping("", raw, PLAN_KEYS, required=("robot", "cage", "initial", "effector_links"))
+    settings = {"path": path}
+    robot_path = (problems.base_dir / str(raw.get("robot", ""))).resolve()
+    if "robot" in raw and not robot_path.is_file():
+        problems.add("robot", f"URDF file not found: {robot_path}")
+    settings["robot"] = robot_path
+    settings["base"] = parse_pose(problems, "base", raw.get("base"))
+    cage = problems.mapping("cage", raw.get("cage", {}), ("config", "name", "summary"), required=("config", "name"))
+    if cage is not None and "config" in cage:
+        settings["cage_config"] = (problems.base_dir / str(cage["config"])).resolve()
+        settings["cage_name"] = str(cage.get("name"))
+        summary = cage.get("summary")
+        settings["summary"] = (problems.base_dir / str(summary)).resolve() if summary else None
+    settings["margin"] = problems.number("margin", raw.get("margin", 0.001), positive=True)
+    settings["approach_height"] = problems.number("approach_height", raw.get("approach_height", 0.05), positive=True)
+    settings["time_limit"] = problems.number("time_limit", raw.get("time_limit", 2.0), positive=True)
+    settings["squeeze_steps"] = problems.integer("squeeze_steps", raw.get("squeeze_steps", 100), minimum=2)
+    settings["standoff"] = problems.number("standoff", raw.get("standoff", 0.0), nonnegative=True)
+    settings["ik_restarts"] = problems.integer("ik_restarts", raw.get("ik_restarts", 50), minimum=0)
+    settings["initial"] = raw.get("initial")
+    links = raw.get("effector_links")
+    if not (isinstance(links, list) and links and all(isinstance(x, str) for x in links)):
+        problems.add("effector_links", f"must be a list of link names, got {links!r}")
+    settings["effector_links"] = links
+    if problems.items:
+        raise ConfigError(problems.items, source=str(path))
+    return settings
+
+
+def _caged_max(settings, cage) -> float:
+    summary = settings["summary"] or Path("results") / settings["cage_config"].stem / "summary.json"
+    if not Path(summary).is_file():
+        raise PlanningFailure(
+            f"no summary.json for cage {cage.name!r} at {summary}: run `cageplan verify {settings['cage_config']}` first"
+        )
+    rows = {row["cage"]: row for row in json.loads(Path(summary).read_text())["cages"]}
+    if cage.name not in rows or rows[cage.name]["caged_max"] is None:
+        raise PlanningFailure(f"cage {cage.name!r} has no caged_max in {summary}: it was not verified as caged")
+    return float(rows[cage.name]["caged_max"])
+
+
+def run_plan(path: Path, out_dir: Path, stdout) -> int:
+    """Plan every plan of a file; one plan writes into ``out_dir``, several into ``out_dir/<cage>/``."""
+    plans = load_plans(Path(path))
+    for settings in plans:
+        run_one(settings, Path(out_dir) / settings["cage_name"] if len(plans) > 1 else Path(out_dir), stdout)
+    return 0
+
+
+def run_one(settings: dict, out_dir: Path, stdout) -> None:
+    """Plan one cage and write ``trajectory.csv``, ``trajectory.json`` and ``plan_summary.json``."""
+    from ..config import load_config
+
+    path = settings["path"]
+    began = time.perf_counter()
+    config = load_config(settings["cage_config"])
+    cages = {c.name: c for c in config.cages}
+    if settings["cage_name"] not in cages:
+        raise ConfigError([f"cage.name: no cage {settings['cage_name']!r} in {settings['cage_config'].name}; cages: {', '.join(cages)}"], source=str(path))
+    cage = cages[settings["cage_name"]]
+    robot = load_robot(settings["robot"], base=settings["base"])
+    for link in settings["effector_links"]:
+        if link not in robot.links:
+            raise ConfigError([f"effector_links: robot {robot.name!r} has no link {link!r}; links: {', '.join(robot.links)}"], source=str(path))
+    initial = np.asarray(settings["initial"], dtype=np.float64) if settings["initial"] is not None else None
+    if initial is None or initial.shape != (robot.dof,):
+        raise ConfigError([f"initial: must be a list of {robot.dof} joint values ({', '.join(robot.actuated)}), got {settings['initial']!r}"], source=str(path))
+    caged_max = _caged_max(settings, cage)
+    s_pre = caged_max - settings["margin"]
+    planner = RingPlan if cage.type == "ring" else PairPlan
+    phases, notes = planner(robot, cage, settings, s_pre, caged_max).run(initial)
+    trajectory = time_parameterize(robot, np.vstack([p.waypoints for p in phases]))
+    write_trajectory(out_dir, robot, trajectory, phases, notes | {
+        "cage": {"config": str(settings["cage_config"]), "name": cage.name, "type": cage.type, "caged_max": caged_max, "s_pre": s_pre},
+        "robot": robot.name,
+        "total_planning_s": round(time.perf_counter() - began, 4),
+    })
+    stdout.write(
+        f"{cage.name}: s_pre {s_pre:.6g} (caged_max {caged_max:.6g}); "
+        + ", ".join(f"{p.name} {len(p.waypoints)} waypoints in {p.seconds * 1000:.1f} ms" for p in phases)
+        + f"; trajectory {trajectory[-1, 0]:.2f} s written to {out_dir}/\n"
+    )
+
+
+class _Plan:
+    def __init__(self, robot, cage, settings, s_pre, caged_max):
+        self.robot, self.cage, self.settings = robot, cage, settings
+        self.s_pre, self.caged_max = s_pre, caged_max
+        self.family = cage.family
+        obstacles = [self.family.object] + list(self.family.environment)
+        self.world = RobotWorld(robot, obstacles)
+
+    def solve(self, targets, q0, active=None, label="pre-shape", restarts=0):
+        """DLS IK from ``q0``, then from seeded random starts: the first converged, collision-free solution."""
+        began = time.perf_counter()
+        rng = np.random.default_rng(len(label))
+        lower, upper = self.robot.limits()
+        best = None
+        for attempt in range(restarts + 1):
+            start = q0 if attempt == 0 else np.where(np.isin(np.arange(len(q0)), active if active is not None else np.arange(len(q0))), rng.uniform(lower, upper), q0)
+            result = dls_ik(self.robot, targets, start, active=active)
+            if best is None or result.position_residual < best.position_residual:
+                best = result
+            if result.converged and not self.world.colliding(result.q):
+                return result, time.perf_counter() - began
+        seconds = time.perf_counter() - began
+        if best.converged:
+            raise PlanningFailure(f"every IK solution for the {label} collides ({restarts + 1} starts): {self.world.colliding(best.q)[:3]}")
+        raise PlanningFailure(
+            f"no IK for the {label}: residual {best.position_residual:.3g} m, {np.degrees(best.rotation_residual):.3g} deg "
+            f"after {restarts + 1} starts"
+        )
+
+
+class RingPlan(_Plan):
+    """Approach from above the handle midpoint, insert, close the fingers."""
+
+    def run(self, initial):
+        links = self.settings["effector_links"]
+        fingers = [xy for _, xy, _ in self.family.fingers]
+        if len(fingers) != 2 or len(links) != 2:
+            raise PlanningFailure("ring plans need a two-finger cage and two effector links (left, right fingertips)")
+        robot = self.robot
+        finger_joints = [j.name for j in robot.joints if j.kind == "prismatic" and j.child.startswith("finger")]
+        arm = [i for i, n in enumerate(robot.actuated) if n not in finger_joints]
+        spread = float(np.linalg.norm(fingers[0] - fingers[1]))
+        q = initial.copy()
+        for name in finger_joints:
+            q[robot.index(name)] = 0.5 * spread
+        middle = 0.5 * (fingers[0] + fingers[1])
+        y = np.append((fingers[0] - fingers[1]) / spread, 0.0)
+        z = np.array([0.0, 0.0, -1.0])
+        rotation = np.column_stack([np.cross(y, z), y, z])
+        reach = robot.forward(q)[links[0]][:3, 3] - robot.forward(q)["palm"][:3, 3]
+        tip_offset = float(np.linalg.norm(reach @ robot.forward(q)["palm"][:3, :3][:, 2]))  # palm origin to fingertip along palm z
+
+        def palm_target(height):
+            return IKTarget("palm", pose_matrix([middle[0], middle[1], self.family.table_top + height + tip_offset], rotation))
+
+        above = self.s_pre + self.settings["approach_height"]
+        ik_above, ik_above_s = self.solve([palm_target(above)], q, active=arm, label="approach pose above the handles", restarts=self.settings["ik_restarts"])
+        path = plan_joint_path(self.world, q, ik_above.q, self.settings["time_limit"])
+        insertion, tracking_s, q_insert = [ik_above.q], 0.0, ik_above.q
+        for height in np.linspace(above, self.s_pre, 11)[1:]:
+            result, seconds = self.solve([palm_target(height)], q_insert, active=arm, label=f"insertion at tip height {height:.4g}")
+            tracking_s += seconds
+            q_insert = result.q
+            insertion.append(q_insert)
+        insertion = np.array(insertion)
+        for q_check in densify(insertion):
+            hits = self.world.colliding(q_check)
+            if hits:
+                raise PlanningFailure(f"insertion collides at tip height above {self.s_pre:.4g}: {hits[:3]}")
+        finger_links = [robot.chain(link)[-1].parent if not robot.collisions.get(link) else link for link in links]
+        squeeze, contact, spreads = [q_insert], None, [spread]
+        began = time.perf_counter()
+        for value in np.linspace(spread, 2 * robot.limits()[0][robot.index(finger_joints[0])], self.settings["squeeze_steps"])[1:]:
+            q_next = squeeze[-1].copy()
+            for name in finger_joints:
+                q_next[robot.index(name)] = 0.5 * value
+            touching = [f for f in finger_links if self.world.distance(q_next, f, self.family.object.name) <= 1e-4]
+            squeeze.append(q_next)
+            spreads.append(value)
+            if touching:
+                contact = {"spread": float(value), "links": touching}
+                break
+        squeeze_s = time.perf_counter() - began
+        if contact is None:
+            raise PlanningFailure("the fingers closed fully without touching the object: the squeeze never reaches a grasp")
+        phases = [
+            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
+            Phase("insertion", insertion[1:], tracking_s),
+            Phase("squeeze", np.array(squeeze[1:]), squeeze_s, {"contact": contact}),
+        ]
+        notes = {
+            "pre_shape_ik": {"seconds": round(ik_above_s, 5), "position_residual": ik_above.position_residual,
+                             "rotation_residual": ik_above.rotation_residual, "iterations": ik_above.iterations},
+            "squeeze_separation": {"quantity": "finger spread", "values": spreads, "monotone": bool(np.all(np.diff(spreads) <= 0))},
+            "tip_height": {"value": self.s_pre, "caged_max": self.caged_max, "kept": self.s_pre <= self.caged_max},
+        }
+        return phases, notes
+
+
+class PairPlan(_Plan):
+    """Two effector links follow the pair cage's contact points from s_pre down to contact."""
+
+    def targets(self, separation):
+        """Effector-link targets: each contact point, backed off by ``standoff`` along its outward normal (the effector's mount)."""
+        frames = self.family.effectors_at(separation)
+        links = self.settings["effector_links"]
+        targets = []
+        for k, link in enumerate(links):
+            frame = frames[k].pose @ np.linalg.inv(self.family.effector_shapes[k][2])
+            mount = frame @ pose_matrix([0.0, 0.0, -self.settings["standoff"]])
+            targets.append(IKTarget(link, mount, orientation=False))
+        return targets
+
+    def run(self, initial):
+        if len(self.settings["effector_links"]) != 2:
+            raise PlanningFailure("pair plans need two effector links")
+        if self.s_pre < self.family.contact_separation:
+            raise PlanningFailure(
+                f"s_pre = caged_max - margin = {self.s_pre:.6g} is below the contact separation "
+                f"{self.family.contact_separation:.6g}: the verified caging range is narrower than the margin"
+            )
+        pre, pre_s = self.solve(self.targets(self.s_pre), initial, restarts=self.settings["ik_restarts"])
+        path = plan_joint_path(self.world, initial, pre.q, self.settings["time_limit"])
+        contact = self.family.contact_separation
+        separations = np.linspace(self.s_pre, contact, self.settings["squeeze_steps"])
+        squeeze, tracking_s, q = [], 0.0, pre.q
+        for separation in separations[1:]:
+            result, seconds = self.solve(self.targets(separation), q, label=f"squeeze at s = {separation:.4g}")
+            tracking_s += seconds
+            q = result.q
+            hits = self.world.colliding(q)
+            if hits:
+                raise PlanningFailure(f"the robot cannot follow the squeeze: collision at s = {separation:.4g}: {hits[:3]}")
+            squeeze.append(q)
+        phases = [
+            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
+            Phase("squeeze", np.array(squeeze), tracking_s, {"contact": {"separation": contact}}),
+        ]
+        notes = {
+            "pre_shape_ik": {"seconds": round(pre_s, 5), "position_residual": pre.position_residual, "iterations": pre.iterations},
+            "squeeze_separation": {"quantity": "effector separation", "values": separations.tolist(),
+                                   "monotone": bool(np.all(np.diff(separations) <= 0)), "caged_max": self.caged_max,
+                                   "all_within_cage": bool(np.all(separations <= self.caged_max))},
+        }
+        return phases, notes
+
+
+def time_parameterize(robot, waypoints: np.ndarray) -> np.ndarray:
+    """Timestamps under the joint velocity limits: each segment takes max |dq_i| / v_i.
+
+    Returns
+    -------
+    trajectory : (k, 1 + n) float
+        Time, then joint values.
+    """
+    velocity = robot.velocity_limits()
+    steps = np.abs(np.diff(waypoints, axis=0)) / velocity
+    times = np.concatenate([[0.0], np.cumsum(steps.max(axis=1))])
+    return np.column_stack([times, waypoints])
+
+
+def write_trajectory(out_dir: Path, robot, trajectory: np.ndarray, phases, summary: dict) -> None:
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    header = ["time_s"] + robot.actuated
+    lines = [",".join(header)] + [",".join(f"{v:.9g}" for v in row) for row in trajectory]
+    (out_dir / "trajectory.csv").write_text("\n".join(lines) + "\n")
+    (out_dir / "trajectory.json").write_text(
+        json.dumps({"joint_names": robot.actuated, "time_s": trajectory[:, 0].tolist(), "positions": trajectory[:, 1:].tolist()}) + "\n"
+    )
+    boundaries, start = [], 0
+    for phase in phases:
+        boundaries.append({"phase": phase.name, "first_waypoint": start, "waypoints": len(phase.waypoints),
+                           "planning_s": round(phase.seconds, 5), **phase.notes})
+        start += len(phase.waypoints)
+    summary = {**summary, "phases": boundaries, "duration_s": float(trajectory[-1, 0])}
+    (out_dir / "plan_summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
