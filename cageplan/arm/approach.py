@@ -38,14 +38,25 @@ class RobotWorld:
         self.robot = robot
         self.ignore = set(ignore)
         self.links = []  # (link name, local pose, CollisionObject)
+        spheres = []  # bounding sphere of each link geometry in its shape frame: a broad phase
         for link, shapes in robot.collisions.items():
             for shape, local in shapes:
+                centre, radius = shape.bounding_center_radius()
                 for geometry in fcl_geometries(shape):
                     self.links.append((link, local, fcl.CollisionObject(geometry, fcl.Transform())))
+                    spheres.append((local[:3, :3] @ centre + local[:3, 3], radius))
+        self._link_centres = np.array([c for c, _ in spheres]).reshape(-1, 3)
+        self._link_radii = np.array([r for _, r in spheres])
         self.obstacles = []
+        obstacle_spheres = []
         for body in obstacles:
+            centre, radius = body.bounding_sphere()
             for geometry in fcl_geometries(body.shape):
                 self.obstacles.append((body.name, fcl.CollisionObject(geometry, fcl_transform(body.pose))))
+                obstacle_spheres.append((centre, radius))
+        self._obstacle_centres = np.array([c for c, _ in obstacle_spheres]).reshape(-1, 3)
+        self._obstacle_radii = np.array([r for _, r in obstacle_spheres])
+        self._request, self._result = fcl.CollisionRequest(), fcl.CollisionResult()
         adjacent = {(j.parent, j.child) for j in robot.joints} | {(j.child, j.parent) for j in robot.joints}
         pairs = [
             (a, b)
@@ -56,15 +67,23 @@ class RobotWorld:
         q_reference = np.zeros(robot.dof) if q_reference is None else q_reference
         self._place(q_reference)
         self.self_pairs = [(a, b) for a, b in pairs if not self._collide(self.links[a][2], self.links[b][2])]
+        pair_array = np.array(self.self_pairs, dtype=np.int64).reshape(-1, 2)
+        self._pair_a, self._pair_b = pair_array[:, 0], pair_array[:, 1]
+        self._pair_reach = self._link_radii[self._pair_a] + self._link_radii[self._pair_b]
         self.checks = 0
 
     def _collide(self, a, b) -> bool:
-        return bool(self._fcl.collide(a, b, self._fcl.CollisionRequest(), self._fcl.CollisionResult()))
+        return bool(self._fcl.collide(a, b, self._request, self._result))
 
-    def _place(self, q) -> None:
+    def _place(self, q) -> np.ndarray:
+        """Pose every link geometry; returns the world centres of their bounding spheres, (g, 3)."""
         poses = self.robot.forward(q)
-        for link, local, obj in self.links:
-            obj.setTransform(fcl_transform(poses[link] @ local))
+        centres = np.empty_like(self._link_centres)
+        for index, (link, local, obj) in enumerate(self.links):
+            pose = poses[link]
+            obj.setTransform(fcl_transform(pose @ local))
+            centres[index] = pose[:3, :3] @ self._link_centres[index] + pose[:3, 3]
+        return centres
 
     def colliding(self, q) -> list[tuple[str, str]]:
         """All colliding (link, body-or-link) pairs at ``q``."""
@@ -81,13 +100,18 @@ class RobotWorld:
 
     def is_valid(self, q) -> bool:
         self.checks += 1
-        self._place(q)
-        for link, _, obj in self.links:
-            for name, obstacle in self.obstacles:
-                if (link, name) not in self.ignore and self._collide(obj, obstacle):
-                    return False
-        for a, b in self.self_pairs:
-            if self._collide(self.links[a][2], self.links[b][2]):
+        centres = self._place(q)
+        # broad phase: only pairs whose bounding spheres overlap reach FCL
+        gap = np.linalg.norm(centres[:, None, :] - self._obstacle_centres[None], axis=2)
+        near = gap <= self._link_radii[:, None] + self._obstacle_radii[None]
+        for g, o in zip(*np.nonzero(near)):
+            link, _, obj = self.links[g]
+            name, obstacle = self.obstacles[o]
+            if (link, name) not in self.ignore and self._collide(obj, obstacle):
+                return False
+        apart = np.linalg.norm(centres[self._pair_a] - centres[self._pair_b], axis=1)
+        for k in np.nonzero(apart <= self._pair_reach)[0]:
+            if self._collide(self.links[self._pair_a[k]][2], self.links[self._pair_b[k]][2]):
                 return False
         return True
 

@@ -149,7 +149,8 @@ class RobotModel:
 
 
 def _rotation_about(axis, angle) -> np.ndarray:
-    x, y, z = axis / np.linalg.norm(axis)
+    """Rodrigues' rotation about a unit ``axis`` (URDF axes are unit vectors; normalised on load)."""
+    x, y, z = axis
     c, s, t = np.cos(angle), np.sin(angle), 1 - np.cos(angle)
     return np.array(
         [
@@ -160,12 +161,20 @@ def _rotation_about(axis, angle) -> np.ndarray:
     )
 
 
+_IDENTITY = np.eye(4)
+_IDENTITY.setflags(write=False)
+
+
 def _motion(joint: Joint, value: float) -> np.ndarray:
     if joint.kind in ("revolute", "continuous"):
-        return pose_matrix(rotation=_rotation_about(joint.axis, value))
+        motion = np.eye(4)
+        motion[:3, :3] = _rotation_about(joint.axis, value)
+        return motion
     if joint.kind == "prismatic":
-        return pose_matrix(joint.axis * value)
-    return np.eye(4)
+        motion = np.eye(4)
+        motion[:3, 3] = joint.axis * value
+        return motion
+    return _IDENTITY
 
 
 def load_robot(path, base=None) -> RobotModel:
@@ -202,6 +211,10 @@ def load_robot(path, base=None) -> RobotModel:
             upper = np.pi if limit is None or limit.upper is None else float(limit.upper)
             velocity = 1.0 if limit is None or not limit.velocity else float(limit.velocity)
             axis = np.array([1.0, 0, 0]) if joint.axis is None else np.asarray(joint.axis, dtype=np.float64)
+            norm = float(np.linalg.norm(axis))
+            if joint.type in ("revolute", "continuous", "prismatic") and norm == 0:
+                raise GeometryError(f"{path}: joint {joint.name!r} has a zero axis")
+            axis = axis / norm if norm > 0 else axis
             origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=np.float64)
             kind = joint.type
             if getattr(joint, "mimic", None) is not None:

@@ -1,0 +1,171 @@
+"""Arm planner: kinematics against known answers, IK, approach paths, squeezes, outside URDFs."""
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cageplan.arm.approach import RobotWorld, densify, plan_joint_path
+from cageplan.arm.ik import IKTarget, dls_ik, planar_3r_fk, planar_3r_ik
+from cageplan.arm.robot import load_robot
+from cageplan.cli import main
+from cageplan.errors import PlanningFailure
+from cageplan.geometry.shapes import Shape
+from cageplan.geometry.transforms import pose_matrix
+from cageplan.scene import Body
+from conftest import REPO
+
+LENGTHS = (0.2, 0.18, 0.1)
+
+
+def test_planar_3r_ik_gives_both_elbows_that_reach_the_target():
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        q = rng.uniform(-np.pi, np.pi, 3)
+        x, y, phi = planar_3r_fk(LENGTHS, q)
+        down, up = planar_3r_ik(LENGTHS, x, y, phi)
+        assert down[1] * up[1] <= 0  # opposite elbows
+        for solution in (down, up):
+            fx, fy, fphi = planar_3r_fk(LENGTHS, solution)
+            assert (fx, fy) == pytest.approx((x, y), abs=1e-12)
+            assert np.cos(fphi - phi) == pytest.approx(1.0)
+        assert any(np.allclose(np.cos(s - q), 1.0) for s in (down, up))  # one of them is the original
+
+
+def test_planar_3r_target_out_of_reach_is_a_clear_error():
+    with pytest.raises(PlanningFailure) as error:
+        planar_3r_ik(LENGTHS, 0.6, 0.0, 0.0)
+    assert str(error.value) == (
+        "planar 3R target (0.6, 0, phi 0 deg) is out of reach: wrist at distance 0.5, reachable 0.02..0.38"
+    )
+
+
+@pytest.fixture(scope="module")
+def arm7():
+    return load_robot(REPO / "robots" / "arm7_gripper.urdf")
+
+
+def test_jacobian_matches_finite_differences(arm7):
+    rng = np.random.default_rng(1)
+    lower, upper = arm7.limits()
+    q = rng.uniform(lower, upper) * 0.7
+    jac = arm7.jacobian(q, "palm", [0.0, 0.01, 0.02])
+    eps = 1e-6
+    for i in range(arm7.dof):
+        dq = np.zeros(arm7.dof)
+        dq[i] = eps
+        plus, minus = arm7.forward(q + dq)["palm"], arm7.forward(q - dq)["palm"]
+        point = lambda pose: pose[:3, :3] @ [0.0, 0.01, 0.02] + pose[:3, 3]  # noqa: E731
+        assert jac[:3, i] == pytest.approx((point(plus) - point(minus)) / (2 * eps), abs=1e-7)
+        dr = (plus[:3, :3] - minus[:3, :3]) / (2 * eps) @ arm7.forward(q)["palm"][:3, :3].T
+        assert jac[3:, i] == pytest.approx([dr[2, 1], dr[0, 2], dr[1, 0]], abs=1e-7)
+
+
+def test_dls_ik_converges_on_random_reachable_targets_of_the_7dof_arm(arm7):
+    rng = np.random.default_rng(2)
+    lower, upper = arm7.limits()
+    for _ in range(15):
+        target = arm7.forward(rng.uniform(lower, upper) * 0.8)["palm"]
+        result = dls_ik(arm7, [IKTarget("palm", target)], np.zeros(arm7.dof))
+        assert result.converged, (result.position_residual, result.rotation_residual)
+        reached = arm7.forward(result.q)["palm"]
+        assert reached[:3, 3] == pytest.approx(target[:3, 3], abs=1e-5)
+        assert np.all(result.q >= lower - 1e-12) and np.all(result.q <= upper + 1e-12)
+
+
+def wall():
+    return Body("wall", Shape.primitive("box", extents=[0.05, 0.6, 0.6]), pose_matrix([0.45, 0.0, 0.5]))
+
+
+def test_approach_path_goes_around_an_obstacle_and_passes_the_dense_recheck(arm7):
+    world = RobotWorld(arm7, [wall()])
+    start = np.array([1.2, 0.9, 0, 0.5, 0, 0.3, 0, 0.03, 0.03])
+    goal = np.array([-1.2, 0.9, 0, 0.5, 0, 0.3, 0, 0.03, 0.03])
+    assert world.is_valid(start) and world.is_valid(goal)
+    assert not all(world.is_valid(q) for q in densify(np.array([start, goal])))  # the straight line hits the wall
+    path = plan_joint_path(world, start, goal, time_limit=5.0)
+    assert path.waypoints[0] == pytest.approx(start) and path.waypoints[-1] == pytest.approx(goal)
+    dense = densify(path.waypoints)
+    assert np.abs(np.diff(dense, axis=0)).max() <= 0.005 + 1e-12
+    assert all(world.is_valid(q) for q in dense)
+
+
+def test_colliding_goal_is_reported_with_the_pairs(arm7):
+    world = RobotWorld(arm7, [wall()])
+    inside = np.array([0.0, 1.3, 0, 0.3, 0, 0.0, 0, 0.03, 0.03])
+    with pytest.raises(PlanningFailure) as error:
+        plan_joint_path(world, np.array([1.2, 0.9, 0, 0.5, 0, 0.3, 0, 0.03, 0.03]), inside, time_limit=1.0)
+    assert str(error.value).startswith("approach goal configuration is in collision: ")
+    assert "-wall" in str(error.value)
+
+
+@pytest.fixture(scope="module")
+def scissors_plan(tmp_path_factory):
+    out = tmp_path_factory.mktemp("plan_scissors")
+    assert main(["plan", str(REPO / "examples" / "plan_scissors.yaml"), "--out", str(out)]) == 0
+    return out
+
+
+def test_scissors_plan_inserts_then_closes_monotonically_within_the_cage(scissors_plan):
+    summary = json.loads((scissors_plan / "plan_summary.json").read_text())
+    assert [p["phase"] for p in summary["phases"]] == ["approach", "insertion", "squeeze"]
+    spread = summary["squeeze_separation"]["values"]
+    assert np.all(np.diff(spread) < 0)
+    assert summary["tip_height"]["value"] <= summary["cage"]["caged_max"]
+    header = (scissors_plan / "trajectory.csv").read_text().splitlines()[0].split(",")
+    assert header[:2] == ["time_s", "joint1"] and len(header) == 10
+    times = np.array(json.loads((scissors_plan / "trajectory.json").read_text())["time_s"])
+    assert np.all(np.diff(times) >= 0) and times[-1] == pytest.approx(summary["duration_s"])
+
+
+def test_scissors_squeeze_stops_at_first_contact(scissors_plan, arm7):
+    from cageplan.config import load_config
+
+    trajectory = np.array(json.loads((scissors_plan / "trajectory.json").read_text())["positions"])
+    cage = {c.name: c for c in load_config(REPO / "examples" / "scissors.yaml").cages}["parametric-open-2-fingers"]
+    robot = load_robot(REPO / "robots" / "arm7_gripper.urdf", base=pose_matrix([-0.45, 0.0, 0.002]))
+    world = RobotWorld(robot, [cage.family.object] + list(cage.family.environment))
+    distance = lambda q: min(world.distance(q, f, cage.family.object.name) for f in ("finger_left", "finger_right"))  # noqa: E731
+    assert distance(trajectory[-1]) <= 1e-4  # touching at the end ...
+    assert distance(trajectory[-2]) > 1e-4  # ... and not one step before
+    assert all(not world.colliding(q) for q in trajectory[:-1])  # contact is allowed only at the end
+
+
+def test_whole_arm_squeeze_follows_the_pair_down_to_contact(tmp_path):
+    assert main(["plan", str(REPO / "examples" / "plan_whole_arm.yaml"), "--out", str(tmp_path)]) == 0
+    for name in ("box-vv-cups", "tetrahedron-vf-cup-plate"):
+        summary = json.loads((tmp_path / name / "plan_summary.json").read_text())
+        values = summary["squeeze_separation"]["values"]
+        assert np.all(np.diff(values) < 0) and summary["squeeze_separation"]["all_within_cage"]
+        assert values[0] == pytest.approx(summary["cage"]["s_pre"]) and values[0] <= summary["cage"]["caged_max"]
+        assert values[-1] == pytest.approx(summary["phases"][-1]["contact"]["separation"])
+
+
+def test_no_ik_exits_with_code_2_and_the_reason(tmp_path, capsys):
+    plan = (REPO / "examples" / "plan_scissors.yaml").read_text().replace("[-0.45, 0.0, 0.002]", "[-3.0, 0.0, 0.002]")
+    plan = plan.replace("config: scissors.yaml", f"config: {REPO / 'examples' / 'scissors.yaml'}")
+    plan = plan.replace("../robots/", f"{REPO / 'robots'}/").replace("../results/", f"{REPO / 'results'}/")
+    path = tmp_path / "far.yaml"
+    path.write_text(plan.replace("ik_restarts", "ik_restarts"))
+    assert main(["plan", str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: no plan: no IK for the approach pose above the handles: residual ")
+
+
+def test_a_urdf_from_outside_the_project_loads_and_plans():
+    rtbdata = pytest.importorskip("rtbdata")
+    urdf = Path(rtbdata.__file__).parent / "xacro" / "kuka_description" / "kuka_lbr_iiwa" / "urdf" / "lbr_iiwa_14_r820.urdf"
+    robot = load_robot(urdf)
+    assert robot.dof == 7 and robot.actuated[0] == "joint_a1"
+    assert all(shape.kind == "mesh" for shapes in robot.collisions.values() for shape, _ in shapes)  # its own meshes
+    lower, upper = robot.limits()
+    rng = np.random.default_rng(4)
+    target = robot.forward(rng.uniform(lower, upper) * 0.5)["tool0"]
+    result = dls_ik(robot, [IKTarget("tool0", target)], np.zeros(7))
+    assert result.converged
+    obstacle = Body("box", Shape.primitive("box", extents=[0.1, 0.1, 0.1]), pose_matrix([0.6, 0.6, 0.1]))
+    world = RobotWorld(robot, [obstacle])
+    path = plan_joint_path(world, np.zeros(7), result.q, time_limit=5.0)
+    assert all(world.is_valid(q) for q in densify(path.waypoints))
