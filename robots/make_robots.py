@@ -4,6 +4,8 @@ Run from the repository root:  python robots/make_robots.py
 
 - arm7_gripper.urdf: a 7-DOF arm (z-y-z-y-z-y-z, PA10-like proportions) with a parallel two-finger
   gripper whose cylindrical fingers (4 mm radius, 120 mm) hang below the palm, for the scissors.
+- industrial6_fourpin.urdf: a 6-DOF industrial arm (z-y-y-z-y-z) with the four-pin binary gripper:
+  pins 1 and 3 slide along the palm's x axis, pins 2 and 4 along its y axis (3 mm radius, 60 mm).
 - planar_two_arm.urdf: the whole-arm grasping paper's robot: a spine of two swivel joints and an
   elbow (z-y-z), then two planar 3R arms (joints about a common axis) ending in effector links.
 """
@@ -66,6 +68,24 @@ def arm7() -> str:
     return '<?xml version="1.0"?>\n<robot name="arm7_gripper">\n' + "\n".join(parts) + "\n</robot>\n"
 
 
+def industrial6() -> str:
+    parts = [link("base_link", cylinder(0.09, 0.12), xyz="0 0 0.06")]
+    chain = [("0 0 1", "0 0 0.12", 0.20, (-3.0, 3.0)), ("0 1 0", "0 0 0.20", 0.35, (-2.0, 2.0)), ("0 1 0", "0 0 0.35", 0.30, (-2.6, 2.6)),
+             ("0 0 1", "0 0 0.30", 0.10, (-3.0, 3.0)), ("0 1 0", "0 0 0.10", 0.08, (-2.1, 2.1)), ("0 0 1", "0 0 0.08", 0.05, (-3.1, 3.1))]
+    parent = "base_link"
+    for i, (axis, xyz, length, limit) in enumerate(chain, start=1):
+        name = f"link{i}"
+        parts.append(link(name, cylinder(0.06 - 0.007 * i, length * 0.8), xyz=f"0 0 {length / 2}"))
+        parts.append(joint(f"joint{i}", "revolute", parent, name, xyz, axis, limit))
+        parent = name
+    parts.append(link("palm", box(0.10, 0.10, 0.01), xyz="0 0 0.005"))
+    parts.append(joint("palm_mount", "fixed", parent, "palm", "0 0 0.05"))
+    for k, axis in enumerate(("1 0 0", "0 1 0", "-1 0 0", "0 -1 0"), start=1):
+        parts.append(link(f"pin{k}", cylinder(0.003, 0.06), xyz="0 0 0.04"))
+        parts.append(joint(f"pin{k}_joint", "prismatic", "palm", f"pin{k}", "0 0 0.01", axis, (0.006, 0.045), 0.05))
+    return '<?xml version="1.0"?>\n<robot name="industrial6_fourpin">\n' + "\n".join(parts) + "\n</robot>\n"
+
+
 def planar_two_arm() -> str:
     parts = [link("base_link", cylinder(0.05, 0.10), xyz="0 0 0.05")]
     spine = [("spine_swivel", "0 0 1", "0 0 0.10", 0.10), ("spine_pitch", "0 1 0", "0 0 0.10", 0.25), ("spine_twist", "0 0 1", "0 0 0.25", 0.05)]
@@ -93,6 +113,7 @@ def planar_two_arm() -> str:
 def main() -> None:
     (HERE / "arm7_gripper.urdf").write_text(arm7())
     (HERE / "planar_two_arm.urdf").write_text(planar_two_arm())
+    (HERE / "industrial6_fourpin.urdf").write_text(industrial6())
 
 
 if __name__ == "__main__":

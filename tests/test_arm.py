@@ -148,10 +148,10 @@ def test_no_ik_exits_with_code_2_and_the_reason(tmp_path, capsys):
     plan = plan.replace("config: scissors.yaml", f"config: {REPO / 'examples' / 'scissors.yaml'}")
     plan = plan.replace("../robots/", f"{REPO / 'robots'}/").replace("../results/", f"{REPO / 'results'}/")
     path = tmp_path / "far.yaml"
-    path.write_text(plan.replace("ik_restarts", "ik_restarts"))
+    path.write_text(plan)
     assert main(["plan", str(path), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("error: no plan: no IK for the approach pose above the handles: residual ")
+    assert err.startswith("error: no plan: no IK for the approach pose above the object: residual ")
 
 
 def test_a_urdf_from_outside_the_project_loads_and_plans():
@@ -169,3 +169,15 @@ def test_a_urdf_from_outside_the_project_loads_and_plans():
     world = RobotWorld(robot, [obstacle])
     path = plan_joint_path(world, np.zeros(7), result.q, time_limit=5.0)
     assert all(world.is_valid(q) for q in densify(path.waypoints))
+
+
+def test_four_pin_plan_closes_the_binary_gripper_within_the_cage(tmp_path):
+    assert main(["plan", str(REPO / "examples" / "plan_four_pin.yaml"), "--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "plan_summary.json").read_text())
+    openings = summary["squeeze_separation"]["values"]
+    assert openings[0] == pytest.approx(summary["cage"]["s_pre"]) and summary["squeeze_separation"]["all_within_cage"]
+    assert np.all(np.diff(openings) < 0)
+    contact = summary["phases"][-1]["contact"]
+    assert contact["opening"] == pytest.approx(openings[-1]) and set(contact["links"]) <= {"pin1", "pin2", "pin3", "pin4"}
+    # the nut is 16.6 mm across its narrowest width: the pins (3 mm radius) stop at an opening a bit above 16.6 + 6 mm
+    assert 0.0226 <= contact["opening"] <= 0.0315

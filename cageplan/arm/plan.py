@@ -147,7 +147,9 @@ def run_one(settings: dict, out_dir: Path, stdout) -> None:
         raise ConfigError([f"initial: must be a list of {robot.dof} joint values ({', '.join(robot.actuated)}), got {settings['initial']!r}"], source=str(path))
     caged_max = _caged_max(settings, cage)
     s_pre = caged_max - settings["margin"]
-    planner = RingPlan if cage.type == "ring" else PairPlan
+    planner = {"ring": RingPlan, "four-pin": FourPinPlan}.get(cage.type, PairPlan)
+    if cage.type == "custom":
+        raise PlanningFailure("custom cages have no effector-to-robot mapping yet: use a ring, four-pin or pair cage")
     phases, notes = planner(robot, cage, settings, s_pre, caged_max).run(initial)
     trajectory = time_parameterize(robot, np.vstack([p.waypoints for p in phases]))
     write_trajectory(out_dir, robot, trajectory, phases, notes | {
@@ -192,8 +194,53 @@ class _Plan:
         )
 
 
-class RingPlan(_Plan):
-    """Approach from above the handle midpoint, insert, close the fingers."""
+class _DownwardGripperPlan(_Plan):
+    """Grippers that come down from above with a palm facing the table (ring fingers, four pins)."""
+
+    def palm_rotation(self, y_axis) -> np.ndarray:
+        y = np.append(np.asarray(y_axis, dtype=np.float64)[:2], 0.0)
+        y /= np.linalg.norm(y)
+        z = np.array([0.0, 0.0, -1.0])
+        return np.column_stack([np.cross(y, z), y, z])
+
+    def come_down(self, q, centre_xy, rotation, tip_offset, tip_height, arm):
+        """Approach path to above the object, then the straight insertion down to ``tip_height``."""
+        def palm_target(height):
+            return IKTarget("palm", pose_matrix([centre_xy[0], centre_xy[1], self.family.table_top + height + tip_offset], rotation))
+
+        above = tip_height + self.settings["approach_height"]
+        ik_above, ik_seconds = self.solve([palm_target(above)], q, active=arm, label="approach pose above the object",
+                                          restarts=self.settings["ik_restarts"])
+        path = plan_joint_path(self.world, q, ik_above.q, self.settings["time_limit"])
+        insertion, tracking_s, q_insert = [ik_above.q], 0.0, ik_above.q
+        for height in np.linspace(above, tip_height, 11)[1:]:
+            result, seconds = self.solve([palm_target(height)], q_insert, active=arm, label=f"insertion at tip height {height:.4g}")
+            tracking_s += seconds
+            q_insert = result.q
+            insertion.append(q_insert)
+        insertion = np.array(insertion)
+        for q_check in densify(insertion):
+            hits = self.world.colliding(q_check)
+            if hits:
+                raise PlanningFailure(f"insertion collides on the way down to tip height {tip_height:.4g}: {hits[:3]}")
+        return ik_above, ik_seconds, path, insertion, tracking_s
+
+    def close(self, q_start, joints, values, contact_links):
+        """Close the gripper joints through ``values`` (decreasing) until a contact link touches the object."""
+        squeeze, began = [q_start], time.perf_counter()
+        for value in values[1:]:
+            q_next = squeeze[-1].copy()
+            for name, sign in joints:
+                q_next[self.robot.index(name)] = sign * value
+            squeeze.append(q_next)
+            touching = [f for f in contact_links if self.world.distance(q_next, f, self.family.object.name) <= 1e-4]
+            if touching:
+                return np.array(squeeze[1:]), time.perf_counter() - began, {"value": float(value), "links": touching}, list(values[: len(squeeze)])
+        raise PlanningFailure("the gripper closed fully without touching the object: the squeeze never reaches a grasp")
+
+
+class RingPlan(_DownwardGripperPlan):
+    """Approach from above the handle midpoint, insert the fingers, close them."""
 
     def run(self, initial):
         links = self.settings["effector_links"]
@@ -207,56 +254,63 @@ class RingPlan(_Plan):
         q = initial.copy()
         for name in finger_joints:
             q[robot.index(name)] = 0.5 * spread
+        rotation = self.palm_rotation(fingers[0] - fingers[1])
+        poses = robot.forward(q)
+        tip_offset = float((poses[links[0]][:3, 3] - poses["palm"][:3, 3]) @ poses["palm"][:3, 2])
         middle = 0.5 * (fingers[0] + fingers[1])
-        y = np.append((fingers[0] - fingers[1]) / spread, 0.0)
-        z = np.array([0.0, 0.0, -1.0])
-        rotation = np.column_stack([np.cross(y, z), y, z])
-        reach = robot.forward(q)[links[0]][:3, 3] - robot.forward(q)["palm"][:3, 3]
-        tip_offset = float(np.linalg.norm(reach @ robot.forward(q)["palm"][:3, :3][:, 2]))  # palm origin to fingertip along palm z
-
-        def palm_target(height):
-            return IKTarget("palm", pose_matrix([middle[0], middle[1], self.family.table_top + height + tip_offset], rotation))
-
-        above = self.s_pre + self.settings["approach_height"]
-        ik_above, ik_above_s = self.solve([palm_target(above)], q, active=arm, label="approach pose above the handles", restarts=self.settings["ik_restarts"])
-        path = plan_joint_path(self.world, q, ik_above.q, self.settings["time_limit"])
-        insertion, tracking_s, q_insert = [ik_above.q], 0.0, ik_above.q
-        for height in np.linspace(above, self.s_pre, 11)[1:]:
-            result, seconds = self.solve([palm_target(height)], q_insert, active=arm, label=f"insertion at tip height {height:.4g}")
-            tracking_s += seconds
-            q_insert = result.q
-            insertion.append(q_insert)
-        insertion = np.array(insertion)
-        for q_check in densify(insertion):
-            hits = self.world.colliding(q_check)
-            if hits:
-                raise PlanningFailure(f"insertion collides at tip height above {self.s_pre:.4g}: {hits[:3]}")
+        ik_above, ik_seconds, path, insertion, tracking_s = self.come_down(q, middle, rotation, tip_offset, self.s_pre, arm)
         finger_links = [robot.chain(link)[-1].parent if not robot.collisions.get(link) else link for link in links]
-        squeeze, contact, spreads = [q_insert], None, [spread]
-        began = time.perf_counter()
-        for value in np.linspace(spread, 2 * robot.limits()[0][robot.index(finger_joints[0])], self.settings["squeeze_steps"])[1:]:
-            q_next = squeeze[-1].copy()
-            for name in finger_joints:
-                q_next[robot.index(name)] = 0.5 * value
-            touching = [f for f in finger_links if self.world.distance(q_next, f, self.family.object.name) <= 1e-4]
-            squeeze.append(q_next)
-            spreads.append(value)
-            if touching:
-                contact = {"spread": float(value), "links": touching}
-                break
-        squeeze_s = time.perf_counter() - began
-        if contact is None:
-            raise PlanningFailure("the fingers closed fully without touching the object: the squeeze never reaches a grasp")
+        lower = robot.limits()[0][robot.index(finger_joints[0])]
+        half_spreads = np.linspace(0.5 * spread, lower, self.settings["squeeze_steps"])
+        squeeze, squeeze_s, contact, values = self.close(insertion[-1], [(n, 1.0) for n in finger_joints], half_spreads, finger_links)
+        spreads = [2 * v for v in values]
         phases = [
             Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
             Phase("insertion", insertion[1:], tracking_s),
-            Phase("squeeze", np.array(squeeze[1:]), squeeze_s, {"contact": contact}),
+            Phase("squeeze", squeeze, squeeze_s, {"contact": {"spread": 2 * contact["value"], "links": contact["links"]}}),
         ]
         notes = {
-            "pre_shape_ik": {"seconds": round(ik_above_s, 5), "position_residual": ik_above.position_residual,
+            "pre_shape_ik": {"seconds": round(ik_seconds, 5), "position_residual": ik_above.position_residual,
                              "rotation_residual": ik_above.rotation_residual, "iterations": ik_above.iterations},
             "squeeze_separation": {"quantity": "finger spread", "values": spreads, "monotone": bool(np.all(np.diff(spreads) <= 0))},
             "tip_height": {"value": self.s_pre, "caged_max": self.caged_max, "kept": self.s_pre <= self.caged_max},
+        }
+        return phases, notes
+
+
+class FourPinPlan(_DownwardGripperPlan):
+    """Come down over the workpiece with the pins at the verified opening, then close the binary gripper."""
+
+    def run(self, initial):
+        robot = self.robot
+        pins = [j for j in robot.joints if j.kind == "prismatic" and j.child.startswith("pin")]
+        if len(pins) != 4:
+            raise PlanningFailure(f"four-pin plans need a robot with four prismatic pin joints, {robot.name!r} has {len(pins)}")
+        arm = [i for i, n in enumerate(robot.actuated) if n not in {j.name for j in pins}]
+        q = initial.copy()
+        for j in pins:
+            q[robot.index(j.name)] = 0.5 * self.s_pre
+        yaw = np.radians(self.family.yaw_deg)
+        rotation = self.palm_rotation([np.cos(yaw + np.pi / 2), np.sin(yaw + np.pi / 2)])
+        # palm origin to pin tip along the palm's z (pins hang below the palm)
+        poses = robot.forward(q)
+        tip = poses[pins[0].child] @ pose_matrix([0, 0, robot.collisions[pins[0].child][0][0].param("height") + 0.01])
+        tip_offset = float((tip[:3, 3] - poses["palm"][:3, 3]) @ poses["palm"][:3, 2])
+        ik_above, ik_seconds, path, insertion, tracking_s = self.come_down(q, self.family.centre, rotation, tip_offset, 0.0005, arm)
+        lower = max(robot.limits()[0][robot.index(j.name)] for j in pins)
+        openings = np.linspace(0.5 * self.s_pre, lower, self.settings["squeeze_steps"])
+        squeeze, squeeze_s, contact, values = self.close(insertion[-1], [(j.name, 1.0) for j in pins], openings, [j.child for j in pins])
+        values = [2 * v for v in values]
+        phases = [
+            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
+            Phase("insertion", insertion[1:], tracking_s),
+            Phase("squeeze", squeeze, squeeze_s, {"contact": {"opening": 2 * contact["value"], "links": contact["links"]}}),
+        ]
+        notes = {
+            "pre_shape_ik": {"seconds": round(ik_seconds, 5), "position_residual": ik_above.position_residual,
+                             "rotation_residual": ik_above.rotation_residual, "iterations": ik_above.iterations},
+            "squeeze_separation": {"quantity": "opening a", "values": values, "monotone": bool(np.all(np.diff(values) <= 0)),
+                                   "caged_max": self.caged_max, "all_within_cage": bool(max(values) <= self.caged_max)},
         }
         return phases, notes
 
