@@ -2,7 +2,8 @@
 # Every object x pair type that its convex hull has, with the paper's effectors: torus rings
 # (46 mm inner radius) on vertices, a plate on faces, half-cylinders along edges. Each cage is
 # swept at the paper's 1 cm resolution and bisected to 1 mm. Two extra cages use hemispherical
-# cups where an analytic bound exists (spindle tips) or is asked for (cup on the cone's apex).
+# cups where an analytic bound exists (spindle tips; the squat pyramid's apex over its base) or is
+# asked for (cup on the cone's apex).
 # Pairs that do not exist on a hull (a box has no strict vertex-face or edge-edge pair: its
 # width pairs are face-face) are listed by `cageplan pairs`, not caged.
 units: m
@@ -12,6 +13,7 @@ definitions:   # free-form; holds YAML anchors
   - &plate ../effectors/plate.yaml
   - &trough ../effectors/half_cylinder.yaml
   - &cup ../effectors/hemispherical_cup.yaml
+  - &large_plate ../effectors/plate_large.yaml
 objects:
   tetrahedron: {mesh: ../objects/tetrahedron.stl}
   box: {mesh: ../objects/box.stl}
@@ -19,6 +21,7 @@ objects:
   cone_like: {mesh: ../objects/cone_like.stl}
   spindle: {mesh: ../objects/spindle.stl}
   rock: {mesh: ../objects/rock.stl}
+  pyramid: {mesh: ../objects/pyramid.stl}
 cages:
   - name: tetrahedron-vv-1cm
     type: vertex-vertex
@@ -176,6 +179,30 @@ cages:
     separation: {above_contact: [0, 0.07], step: 0.01}
     search: bisect
     tolerance: 0.001
+  - name: pyramid-vv-1cm
+    type: vertex-vertex
+    object: pyramid
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: pyramid-vv-1mm
+    type: vertex-vertex
+    object: pyramid
+    effectors: [*ring, *ring]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: pyramid-vf-1cm
+    type: vertex-face
+    object: pyramid
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: pyramid-vf-1mm
+    type: vertex-face
+    object: pyramid
+    effectors: [*ring, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
   - name: spindle-vv-cups-1cm
     type: vertex-vertex
     object: spindle
@@ -197,6 +224,18 @@ cages:
     type: vertex-face
     object: cone
     effectors: [*cup, *plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: pyramid-vf-cup-1cm
+    type: vertex-face
+    object: pyramid
+    effectors: [*cup, *large_plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: pyramid-vf-cup-1mm
+    type: vertex-face
+    object: pyramid
+    effectors: [*cup, *large_plate]
     separation: {above_contact: [0, 0.07], step: 0.01}
     search: bisect
     tolerance: 0.001

@@ -54,6 +54,14 @@ piston:
   faces: 7014
   file: piston.stl
   hull_vertices: 861
+pyramid:
+  extents_m:
+  - 0.12
+  - 0.12
+  - 0.065
+  faces: 6
+  file: pyramid.stl
+  hull_vertices: 5
 rock:
   extents_m:
   - 0.13303

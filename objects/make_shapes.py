@@ -6,6 +6,8 @@ Run from the repository root:  python objects/make_shapes.py
 - box.stl: 120 x 80 x 50 mm;
 - cone.stl: right circular cone, radius 40 mm, height 100 mm, 32 sections;
 - cone_like.stl: cone with an elliptical base (45 x 30 mm) and an off-axis apex, 33 sections;
+- pyramid.stl: square pyramid, 120 mm base, 65 mm high (a squat vertex over a wide face, where the
+  vertex-face cup bound is not empty);
 - spindle.stl: hexagonal bipyramid, 140 mm tip to tip, 20 mm radius (sharp tips for cups);
 - rock.stl: rock-like polyhedron, 1280 faces, whose convex hull has the 162 vertices of a perturbed icosphere.
 """
@@ -29,6 +31,12 @@ def cone_like(a=0.045, b=0.030, height=0.09, apex=(0.012, -0.006), sections=33):
     t = np.linspace(0, 2 * np.pi, sections, endpoint=False)
     base = np.column_stack([a * np.cos(t), b * np.sin(t), np.zeros(sections)])
     return trimesh.convex.convex_hull(np.vstack([base, [[apex[0], apex[1], height]]]))
+
+
+def pyramid(side=0.12, height=0.065):
+    half = side / 2
+    base = [[half, half, 0], [half, -half, 0], [-half, -half, 0], [-half, half, 0]]
+    return trimesh.convex.convex_hull(np.array(base + [[0, 0, height]]))
 
 
 def spindle(length=0.14, radius=0.02, sides=6):
@@ -64,6 +72,7 @@ def main() -> None:
         "cone": cone,
         "cone_like": cone_like(),
         "spindle": spindle(),
+        "pyramid": pyramid(),
         "rock": rock(),
     }
     from catalog_entries import describe, update_catalog

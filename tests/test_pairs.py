@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from cageplan.cages.pairs import cup_pair_caged_max
+from cageplan.cages.pairs import cup_pair_caged_max, cup_plate_caged_max
 from cageplan.cli import main
 from cageplan.config import load_config
 from cageplan.geometry.hull import element_pairs
@@ -117,15 +117,18 @@ definitions:
   - &plate {REPO / 'effectors' / 'plate.yaml'}
   - &trough {REPO / 'effectors' / 'half_cylinder.yaml'}
   - &cup {REPO / 'effectors' / 'hemispherical_cup.yaml'}
+  - &large_plate {REPO / 'effectors' / 'plate_large.yaml'}
 objects:
   tetrahedron: {{mesh: {REPO / 'objects' / 'tetrahedron.stl'}}}
   cone: {{mesh: {REPO / 'objects' / 'cone.stl'}}}
   spindle: {{mesh: {REPO / 'objects' / 'spindle.stl'}}}
+  pyramid: {{mesh: {REPO / 'objects' / 'pyramid.stl'}}}
 cages:
   - {{name: vv, type: vertex-vertex, object: tetrahedron, object_pose: POSE, effectors: [*ring, *ring], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: vf, type: vertex-face, object: tetrahedron, object_pose: POSE, effectors: [*cup, *plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: ee, type: edge-edge, object: tetrahedron, object_pose: POSE, effectors: [*trough, *trough], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: cone-cup, type: vertex-face, object: cone, object_pose: POSE, effectors: [*cup, *plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+  - {{name: pyramid-cup-plate, type: vertex-face, object: pyramid, object_pose: POSE, effectors: [*cup, *large_plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: spindle-cups, type: vertex-vertex, object: spindle, object_pose: POSE, effectors: [*cup, *cup], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
 """
 MOVED = "{position: [0.3, -0.2, 0.5], rpy: [30, -50, 110]}"
@@ -171,4 +174,21 @@ def test_no_escape_below_the_analytic_cup_bound(write_config):
     assert bound == pytest.approx(cup_pair_caged_max(0.14, 0.03, 0.03), abs=1e-9)
     for planner in ("RRT", "RRTConnect", "KPIECE1"):
         result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=5))
+        assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner
+
+
+def test_cup_plate_bound_formula():
+    # s < rho + min(h, r), valid once h > 2 rho
+    assert cup_plate_caged_max(0.065, 0.06, 0.03) == pytest.approx(0.09)
+    assert cup_plate_caged_max(0.065, 0.08, 0.03) == pytest.approx(0.095)
+    assert cup_plate_caged_max(0.05, 0.06, 0.03) is None
+
+
+def test_no_escape_below_the_analytic_cup_plate_bound(write_config):
+    family = cages(write_config, MOVED)["pyramid-cup-plate"].family
+    bound = family.analytic["analytic_caged_max"]
+    assert bound == pytest.approx(0.03 + 0.06, abs=1e-6)  # rho + the base's inradius (< its 65 mm height)
+    assert family.contact_separation < bound
+    for planner in ("RRT", "RRTConnect", "KPIECE1"):
+        result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=6))
         assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner

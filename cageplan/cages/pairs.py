@@ -82,6 +82,36 @@ def cup_pair_caged_max(length: float, radius_a: float, radius_b: float) -> float
     return float(radius_a + radius_b + np.sqrt(min(first, second)))
 
 
+def cup_plate_caged_max(height: float, face_inradius: float, radius: float) -> float | None:
+    """Sufficient caging bound of a vertex–face pair: a hemispherical cup on the vertex, a plate on the face.
+
+    Derivation. Let the cup (inner radius ``ρ``) hold the vertex ``u`` in its
+    half-ball, and let the plate's surface be ``s`` from the cup's pole,
+    large enough to act as a plane for every point within ``ρ + h + r`` of
+    the axis. The object contains the segment from ``u`` to its foot ``p`` on
+    the face (length ``h``) and the disc ``D`` of radius ``r`` around ``p`` in
+    the face. To escape, ``u`` must cross the cup's mouth disc. At that moment:
+
+    - the direction ``d`` from ``u`` to ``p`` cannot point below the mouth plane,
+      since a straight segment from the mouth going down enters the
+      half-ball and, as ``h > 2ρ`` puts ``p`` outside it, must leave through
+      the cup's wall;
+    - ``D`` must lie on the near side of the plate: its highest point,
+      ``ρ + h d_z + r sqrt(1 - d_z²)``, is at most ``s``.
+
+    That expression is concave in ``d_z`` on ``[0, 1]``, so it is smallest at
+    an end: ``ρ + min(h, r)``. Hence no escape exists while ``s < ρ + min(h, r)``.
+
+    Returns
+    -------
+    caged_max : float or None
+        ``None`` when ``h <= 2ρ`` (the argument does not apply).
+    """
+    if height <= 2.0 * radius:
+        return None
+    return float(radius + min(height, face_inradius))
+
+
 class PairCageType:
     """Config parsing and building of one pair cage type (a registry entry)."""
 
@@ -141,6 +171,15 @@ class PairCageType:
             bound = cup_pair_caged_max(pair.separation, radii[0], radii[1])
             if bound is not None:
                 analytic["analytic_caged_max"] = bound
+        if self.kind == "vertex-face" and effectors[0].kind == "hemispherical_cup" and effectors[1].kind == "plate":
+            rho = effectors[0].params["radius"]
+            inradius = _face_inradius(vertices, pair)
+            reach = rho + pair.separation + inradius
+            vertex_in_cup = back_offs[0] < rho  # the vertex starts inside the cup's half-ball
+            if vertex_in_cup and 0.5 * effectors[1].params["side"] >= reach:
+                bound = cup_plate_caged_max(pair.separation, inradius, rho)
+                if bound is not None:
+                    analytic["analytic_caged_max"] = bound
         log.info("%s: %s pair %d of %d, length %.6g, contact %.6g", path, self.kind, index, len(pairs), pair.separation, contact)
         return PairFamily(
             object=body,
@@ -152,6 +191,20 @@ class PairCageType:
             pair=pair,
             pair_index=index,
         )
+
+
+def _face_inradius(vertices, pair) -> float:
+    """Distance from the vertex's foot on the face to the face's boundary (radius of the disc around it in the face)."""
+    from ..geometry.hull import hull_topology
+
+    topo = hull_topology(vertices)
+    foot = pair.labels[1].point
+    face = set(pair.labels[1].element)
+    facet = next(f for f in topo.facets if set(f.tolist()) == face)
+    corners = topo.vertices[facet]
+    edges = np.roll(corners, -1, axis=0) - corners
+    distances = [np.linalg.norm(np.cross(e, foot - c)) / np.linalg.norm(e) for c, e in zip(corners, edges)]
+    return float(min(distances))
 
 
 def _touching_offset(obj_body, frame, shape, offset) -> float:
