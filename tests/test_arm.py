@@ -181,3 +181,52 @@ def test_four_pin_plan_closes_the_binary_gripper_within_the_cage(tmp_path):
     assert contact["opening"] == pytest.approx(openings[-1]) and set(contact["links"]) <= {"pin1", "pin2", "pin3", "pin4"}
     # the nut is 16.6 mm across its narrowest width: the pins (3 mm radius) stop at an opening a bit above 16.6 + 6 mm
     assert 0.0226 <= contact["opening"] <= 0.0315
+
+
+CUSTOM = """
+units: m
+planner: {time_limit: 0.3, trials: 1, seed: 2}
+objects:
+  ball: {primitive: {type: sphere, radius: 0.015}}
+cages:
+  - name: two-balls
+    object: ball
+    object_pose: {position: [0.30, 0.0, 0.52]}
+    effectors:
+      - {name: left, primitive: {type: sphere, radius: 0.035}, pose: {position: [0.30, 0.05, 0.52]}, direction: [0, 1, 0]}
+      - {name: right, primitive: {type: sphere, radius: 0.035}, pose: {position: [0.30, -0.05, 0.52]}, direction: [0, -1, 0]}
+    separation: {values: [0.0, 0.02]}
+"""
+
+
+def test_custom_cage_plan_tracks_the_effectors_down_to_first_contact(tmp_path):
+    (tmp_path / "cages.yaml").write_text(CUSTOM)
+    (tmp_path / "summary.json").write_text(json.dumps({"cages": [{"cage": "two-balls", "caged_max": 0.02}]}))
+    (tmp_path / "plan.yaml").write_text(
+        f"robot: {REPO / 'robots' / 'planar_two_arm.urdf'}\n"
+        "cage: {config: cages.yaml, name: two-balls, summary: summary.json}\n"
+        "margin: 0.001\nsqueeze_steps: 20\n"
+        "initial: [0, 0, 0, 1.5, 0, 0, -1.5, 0, 0]\n"
+        "effector_links: [left_effector, right_effector]\n"
+    )
+    assert main(["plan", str(tmp_path / "plan.yaml"), "--out", str(tmp_path / "out")]) == 0
+    summary = json.loads((tmp_path / "out" / "plan_summary.json").read_text())
+    values = summary["squeeze_separation"]["values"]
+    assert values[0] == pytest.approx(0.019) and np.all(np.diff(values) < 0)
+    assert values[-1] == pytest.approx(0.0, abs=0.019 / 80 + 1e-12)  # the balls touch the object at s = 0
+    robot = load_robot(REPO / "robots" / "planar_two_arm.urdf")
+    final = np.array(json.loads((tmp_path / "out" / "trajectory.json").read_text())["positions"][-1])
+    poses = robot.forward(final)
+    assert poses["left_effector"][:3, 3] == pytest.approx([0.30, 0.05 + values[-1], 0.52], abs=1e-4)
+
+
+def test_missing_summary_verifies_the_cage_inline(tmp_path):
+    from cageplan.arm.plan import _caged_max
+    from cageplan.config import load_config
+
+    (tmp_path / "cages.yaml").write_text(CUSTOM)
+    config = load_config(tmp_path / "cages.yaml")
+    settings = {"summary": tmp_path / "missing.json", "cage_config": tmp_path / "cages.yaml"}
+    with pytest.raises(PlanningFailure) as error:  # two balls never cage a sphere: verified inline, and refused
+        _caged_max(settings, config.cages[0], config)
+    assert str(error.value) == "cage 'two-balls' has no caged_max in an inline verification: it was not verified as caged"

@@ -107,16 +107,28 @@ def load_plan(path: Path, raw: dict) -> dict:
     return settings
 
 
-def _caged_max(settings, cage) -> float:
+def _caged_max(settings, cage, config=None) -> float:
+    """``caged_max`` of the cage: from its ``summary.json``, or verified inline when there is none."""
     summary = settings["summary"] or Path("results") / settings["cage_config"].stem / "summary.json"
-    if not Path(summary).is_file():
-        raise PlanningFailure(
-            f"no summary.json for cage {cage.name!r} at {summary}: run `cageplan verify {settings['cage_config']}` first"
-        )
-    rows = {row["cage"]: row for row in json.loads(Path(summary).read_text())["cages"]}
-    if cage.name not in rows or rows[cage.name]["caged_max"] is None:
-        raise PlanningFailure(f"cage {cage.name!r} has no caged_max in {summary}: it was not verified as caged")
-    return float(rows[cage.name]["caged_max"])
+    if Path(summary).is_file():
+        rows = {row["cage"]: row for row in json.loads(Path(summary).read_text())["cages"]}
+        value = rows.get(cage.name, {}).get("caged_max")
+        source = str(summary)
+    elif config is not None:
+        import dataclasses
+        import tempfile
+
+        from ..runner import Runner
+
+        log.warning("no %s: verifying cage %r inline", summary, cage.name)
+        with tempfile.TemporaryDirectory() as scratch:
+            summaries, _ = Runner(dataclasses.replace(config, cages=(cage,)), Path(scratch)).run()
+        value, source = summaries[0].caged_max, "an inline verification"
+    else:
+        raise PlanningFailure(f"no summary.json for cage {cage.name!r} at {summary}")
+    if value is None:
+        raise PlanningFailure(f"cage {cage.name!r} has no caged_max in {source}: it was not verified as caged")
+    return float(value)
 
 
 def run_plan(path: Path, out_dir: Path, stdout) -> int:
@@ -145,11 +157,9 @@ def run_one(settings: dict, out_dir: Path, stdout) -> None:
     initial = np.asarray(settings["initial"], dtype=np.float64) if settings["initial"] is not None else None
     if initial is None or initial.shape != (robot.dof,):
         raise ConfigError([f"initial: must be a list of {robot.dof} joint values ({', '.join(robot.actuated)}), got {settings['initial']!r}"], source=str(path))
-    caged_max = _caged_max(settings, cage)
+    caged_max = _caged_max(settings, cage, config)
     s_pre = caged_max - settings["margin"]
-    planner = {"ring": RingPlan, "four-pin": FourPinPlan}.get(cage.type, PairPlan)
-    if cage.type == "custom":
-        raise PlanningFailure("custom cages have no effector-to-robot mapping yet: use a ring, four-pin or pair cage")
+    planner = {"ring": RingPlan, "four-pin": FourPinPlan}.get(cage.type, EffectorTrackingPlan)
     phases, notes = planner(robot, cage, settings, s_pre, caged_max).run(initial)
     trajectory = time_parameterize(robot, np.vstack([p.waypoints for p in phases]))
     write_trajectory(out_dir, robot, trajectory, phases, notes | {
@@ -315,31 +325,55 @@ class FourPinPlan(_DownwardGripperPlan):
         return phases, notes
 
 
-class PairPlan(_Plan):
-    """Two effector links follow the pair cage's contact points from s_pre down to contact."""
+class EffectorTrackingPlan(_Plan):
+    """Effector links follow the cage's effectors from ``s_pre`` down to contact (pair and custom cages).
+
+    Link ``k`` of ``effector_links`` carries the cage's effector ``k``: for
+    pair cages its target is the effector's contact point, backed off by
+    ``standoff`` along the outward normal (where the effector is mounted);
+    for custom cages it is the effector's own origin.
+    """
 
     def targets(self, separation):
-        """Effector-link targets: each contact point, backed off by ``standoff`` along its outward normal (the effector's mount)."""
-        frames = self.family.effectors_at(separation)
+        bodies = self.family.effectors_at(separation)
         links = self.settings["effector_links"]
+        offsets = getattr(self.family, "effector_shapes", None)
         targets = []
         for k, link in enumerate(links):
-            frame = frames[k].pose @ np.linalg.inv(self.family.effector_shapes[k][2])
-            mount = frame @ pose_matrix([0.0, 0.0, -self.settings["standoff"]])
-            targets.append(IKTarget(link, mount, orientation=False))
+            if offsets:
+                frame = bodies[k].pose @ np.linalg.inv(offsets[k][2])
+                pose = frame @ pose_matrix([0.0, 0.0, -self.settings["standoff"]])
+            else:
+                pose = bodies[k].pose
+            targets.append(IKTarget(link, pose, orientation=False))
         return targets
 
+    def contact_separation(self) -> float:
+        """The cage's contact separation, or for custom cages the first ``s`` below ``s_pre`` where an effector touches."""
+        if self.family.contact_separation is not None:
+            return float(self.family.contact_separation)
+        from ..geometry.transforms import matrix_to_quat
+        from ..world import CollisionWorld
+
+        pose = self.family.object.pose
+        for separation in np.linspace(self.s_pre, 0.0, 4 * self.settings["squeeze_steps"] + 1):
+            world = CollisionWorld(self.family.scene(separation))
+            if world.clearance(pose[:3, 3], matrix_to_quat(pose[:3, :3])) <= 1e-4:
+                return float(separation)
+        raise PlanningFailure(f"no effector touches the object for any s in [0, {self.s_pre:.6g}]: the squeeze never reaches a grasp")
+
     def run(self, initial):
-        if len(self.settings["effector_links"]) != 2:
-            raise PlanningFailure("pair plans need two effector links")
-        if self.s_pre < self.family.contact_separation:
+        count = len(self.family.effectors_at(self.s_pre))
+        if len(self.settings["effector_links"]) > count:
+            raise PlanningFailure(f"{len(self.settings['effector_links'])} effector links for a cage with {count} effectors")
+        contact = self.contact_separation()
+        if self.s_pre < contact:
             raise PlanningFailure(
                 f"s_pre = caged_max - margin = {self.s_pre:.6g} is below the contact separation "
-                f"{self.family.contact_separation:.6g}: the verified caging range is narrower than the margin"
+                f"{contact:.6g}: the verified caging range is narrower than the margin"
             )
         pre, pre_s = self.solve(self.targets(self.s_pre), initial, restarts=self.settings["ik_restarts"])
         path = plan_joint_path(self.world, initial, pre.q, self.settings["time_limit"])
-        contact = self.family.contact_separation
         separations = np.linspace(self.s_pre, contact, self.settings["squeeze_steps"])
         squeeze, tracking_s, q = [], 0.0, pre.q
         for separation in separations[1:]:
