@@ -11,6 +11,7 @@ raw:
   - ../effectors/plate.yaml
   - ../effectors/half_cylinder.yaml
   - ../effectors/hemispherical_cup.yaml
+  - ../effectors/plate_large.yaml
   objects:
     tetrahedron:
       mesh: ../objects/tetrahedron.stl
@@ -24,6 +25,8 @@ raw:
       mesh: ../objects/spindle.stl
     rock:
       mesh: ../objects/rock.stl
+    pyramid:
+      mesh: ../objects/pyramid.stl
   cages:
   - name: tetrahedron-vv-1cm
     type: vertex-vertex
@@ -337,6 +340,54 @@ raw:
       step: 0.01
     search: bisect
     tolerance: 0.001
+  - name: pyramid-vv-1cm
+    type: vertex-vertex
+    object: pyramid
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: pyramid-vv-1mm
+    type: vertex-vertex
+    object: pyramid
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/torus_ring.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: pyramid-vf-1cm
+    type: vertex-face
+    object: pyramid
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: pyramid-vf-1mm
+    type: vertex-face
+    object: pyramid
+    effectors:
+    - ../effectors/torus_ring.yaml
+    - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
   - name: spindle-vv-cups-1cm
     type: vertex-vertex
     object: spindle
@@ -378,6 +429,30 @@ raw:
     effectors:
     - ../effectors/hemispherical_cup.yaml
     - ../effectors/plate.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
+  - name: pyramid-vf-cup-1cm
+    type: vertex-face
+    object: pyramid
+    effectors:
+    - ../effectors/hemispherical_cup.yaml
+    - ../effectors/plate_large.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: pyramid-vf-cup-1mm
+    type: vertex-face
+    object: pyramid
+    effectors:
+    - ../effectors/hemispherical_cup.yaml
+    - ../effectors/plate_large.yaml
     separation:
       above_contact:
       - 0
@@ -1140,6 +1215,122 @@ cages:
     margin: null
     clearance_floor: null
   config_hash: 3fcc6dd7a6632a72
+- name: pyramid-vv-1cm
+  type: vertex-vertex
+  object: pyramid
+  search: sweep
+  separations:
+  - 0.08598996887
+  - 0.09598996887
+  - 0.10598996887
+  - 0.11598996887
+  - 0.12598996887
+  - 0.13598996887
+  - 0.14598996887
+  - 0.15598996887
+  tolerance: 0.00109375
+  contact_separation: 0.08598996887016226
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 7b78c96819e2e98f
+- name: pyramid-vv-1mm
+  type: vertex-vertex
+  object: pyramid
+  search: bisect
+  separations:
+  - 0.08598996887
+  - 0.09598996887
+  - 0.10598996887
+  - 0.11598996887
+  - 0.12598996887
+  - 0.13598996887
+  - 0.14598996887
+  - 0.15598996887
+  tolerance: 0.001
+  contact_separation: 0.08598996887016226
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: d267626be7d811f5
+- name: pyramid-vf-1cm
+  type: vertex-face
+  object: pyramid
+  search: sweep
+  separations:
+  - 0.034672746767
+  - 0.044672746767
+  - 0.054672746767
+  - 0.064672746767
+  - 0.074672746767
+  - 0.084672746767
+  - 0.094672746767
+  - 0.104672746767
+  tolerance: 0.00109375
+  contact_separation: 0.034672746766579166
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 3033ecf9cf276359
+- name: pyramid-vf-1mm
+  type: vertex-face
+  object: pyramid
+  search: bisect
+  separations:
+  - 0.034672746767
+  - 0.044672746767
+  - 0.054672746767
+  - 0.064672746767
+  - 0.074672746767
+  - 0.084672746767
+  - 0.094672746767
+  - 0.104672746767
+  tolerance: 0.001
+  contact_separation: 0.034672746766579166
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 76f79b2c539d805e
 - name: spindle-vv-cups-1cm
   type: vertex-vertex
   object: spindle
@@ -1256,3 +1447,61 @@ cages:
     margin: null
     clearance_floor: null
   config_hash: b1ba125b0395c45d
+- name: pyramid-vf-cup-1cm
+  type: vertex-face
+  object: pyramid
+  search: sweep
+  separations:
+  - 0.072019101989
+  - 0.082019101989
+  - 0.092019101989
+  - 0.102019101989
+  - 0.112019101989
+  - 0.122019101989
+  - 0.132019101989
+  - 0.142019101989
+  tolerance: 0.00109375
+  contact_separation: 0.07201910198890471
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 645421dd936b6367
+- name: pyramid-vf-cup-1mm
+  type: vertex-face
+  object: pyramid
+  search: bisect
+  separations:
+  - 0.072019101989
+  - 0.082019101989
+  - 0.092019101989
+  - 0.102019101989
+  - 0.112019101989
+  - 0.122019101989
+  - 0.132019101989
+  - 0.142019101989
+  tolerance: 0.001
+  contact_separation: 0.07201910198890471
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 235b2fed89195794
