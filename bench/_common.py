@@ -12,7 +12,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT))
 
-import scenes  # noqa: E402  (tests/scenes.py: the analytic scenes)
+import scenes  # noqa: E402,F401  (tests/scenes.py: the analytic scenes, re-exported)
 
 
 def report(name: str, figures: dict) -> None:

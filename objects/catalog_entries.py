@@ -25,3 +25,17 @@ def update_catalog(entries: dict) -> None:
     catalog = yaml.safe_load(CATALOG.read_text()) if CATALOG.is_file() else {}
     catalog.update(entries)
     CATALOG.write_text(yaml.safe_dump(catalog, sort_keys=True))
+
+
+def export_all(meshes: dict, folder: Path, **extras) -> None:
+    """Write each watertight mesh as ``<name>.stl`` in ``folder`` and record it in the catalog.
+
+    ``extras`` maps a name to extra catalog fields.
+    """
+    entries = {}
+    for name, mesh in meshes.items():
+        assert mesh.is_watertight, name
+        mesh.export(folder / f"{name}.stl")
+        entries[name] = describe(name, mesh, **extras.get(name, {}))
+        print(name, entries[name])
+    update_catalog(entries)

@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 import shapely
 import trimesh
-from shapely import affinity
 
 HERE = Path(__file__).resolve().parent
 BAND, SHANK, BLADE, BOSS = 0.006, 0.007, 0.003, 0.008
@@ -72,16 +71,11 @@ def scissors(opening_deg: float):
 
 
 def main() -> None:
-    from catalog_entries import describe, update_catalog
+    from catalog_entries import export_all
 
-    entries = {}
-    for name, opening in (("scissors_closed", 0.0), ("scissors_open", 12.0)):
-        mesh = scissors(opening)
-        assert mesh.is_watertight, name
-        mesh.export(HERE / f"{name}.stl")
-        entries[name] = describe(name, mesh, opening_deg=opening, band_thickness_m=BAND)
-        print(f"{name}: {len(mesh.faces)} faces, extents {np.round(mesh.extents, 4)}, genus {1 - mesh.euler_number // 2}")
-    update_catalog(entries)
+    openings = {"scissors_closed": 0.0, "scissors_open": 12.0}
+    export_all({name: scissors(angle) for name, angle in openings.items()}, HERE,
+               **{name: {"opening_deg": angle, "band_thickness_m": BAND} for name, angle in openings.items()})
 
 
 if __name__ == "__main__":

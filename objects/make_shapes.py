@@ -75,15 +75,9 @@ def main() -> None:
         "pyramid": pyramid(),
         "rock": rock(),
     }
-    from catalog_entries import describe, update_catalog
+    from catalog_entries import export_all
 
-    entries = {}
-    for name, mesh in meshes.items():
-        assert mesh.is_watertight, name
-        mesh.export(HERE / f"{name}.stl")
-        entries[name] = describe(name, mesh)
-        print(name, entries[name])
-    update_catalog(entries)
+    export_all(meshes, HERE)
 
 
 if __name__ == "__main__":

@@ -99,16 +99,12 @@ def bracket(length=0.05, width=0.03, height=0.03, wall=0.005):
 
 
 def main() -> None:
-    from catalog_entries import describe, update_catalog
+    from catalog_entries import export_all
 
-    entries = {}
-    for name, mesh in (("hex_nut", hex_nut()), ("piston", piston()), ("gear", gear()), ("bracket", bracket())):
-        mesh.apply_translation([0, 0, -mesh.bounds[0, 2]])
-        assert mesh.is_watertight, name
-        mesh.export(HERE / f"{name}.stl")
-        entries[name] = describe(name, mesh)
-        print(name, entries[name])
-    update_catalog(entries)
+    meshes = {"hex_nut": hex_nut(), "piston": piston(), "gear": gear(), "bracket": bracket()}
+    for mesh in meshes.values():
+        mesh.apply_translation([0, 0, -mesh.bounds[0, 2]])  # lying on the table
+    export_all(meshes, HERE)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,6 @@
 """Arm planner: kinematics against known answers, IK, approach paths, squeezes, outside URDFs."""
 
 import json
-import os
 from pathlib import Path
 
 import numpy as np

@@ -9,8 +9,6 @@ import sys
 import time
 from pathlib import Path
 
-import pytest
-
 from cageplan.cli import main
 from cageplan.config import load_config
 from cageplan.runner import Runner, read_rows

@@ -39,8 +39,7 @@ def test_offset_moves_every_face_by_at_least_the_distance():
     world_cone = Body("c", grown, np.eye(4))
     mesh = world_cone.shape.to_trimesh()
     original = cone.to_trimesh()
-    samples, faces = original.sample(300, return_index=True), None
-    points = samples[0] if isinstance(samples, tuple) else samples
+    points, _ = original.sample(300, return_index=True)
     normals = original.face_normals[original.nearest.on_surface(points)[2]]
     assert mesh.contains(points + 0.00099 * normals).all()
     eroded = cone.offset(-0.001)

@@ -185,17 +185,18 @@ class _Plan:
     def solve(self, targets, q0, active=None, label="pre-shape", restarts=0):
         """DLS IK from ``q0``, then from seeded random starts: the first converged, collision-free solution."""
         began = time.perf_counter()
-        rng = np.random.default_rng(len(label))
+        rng = np.random.default_rng(len(label))  # seeded: the same plan file gives the same trajectory
         lower, upper = self.robot.limits()
+        movable = np.zeros(len(q0), dtype=bool)
+        movable[np.arange(len(q0)) if active is None else np.asarray(active)] = True
         best = None
         for attempt in range(restarts + 1):
-            start = q0 if attempt == 0 else np.where(np.isin(np.arange(len(q0)), active if active is not None else np.arange(len(q0))), rng.uniform(lower, upper), q0)
+            start = q0 if attempt == 0 else np.where(movable, rng.uniform(lower, upper), q0)
             result = dls_ik(self.robot, targets, start, active=active)
             if best is None or result.position_residual < best.position_residual:
                 best = result
             if result.converged and not self.world.colliding(result.q):
                 return result, time.perf_counter() - began
-        seconds = time.perf_counter() - began
         if best.converged:
             raise PlanningFailure(f"every IK solution for the {label} collides ({restarts + 1} starts): {self.world.colliding(best.q)[:3]}")
         raise PlanningFailure(
@@ -235,6 +236,21 @@ class _DownwardGripperPlan(_Plan):
                 raise PlanningFailure(f"insertion collides on the way down to tip height {tip_height:.4g}: {hits[:3]}")
         return ik_above, ik_seconds, path, insertion, tracking_s
 
+    def report(self, ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, half_values, quantity):
+        """Phases and summary notes of a come-down-and-close plan; separations are twice the joint values."""
+        values = [2 * v for v in half_values]
+        phases = [
+            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
+            Phase("insertion", insertion[1:], tracking_s),
+            Phase("squeeze", squeeze, squeeze_s, {"contact": {quantity: 2 * contact["value"], "links": contact["links"]}}),
+        ]
+        notes = {
+            "pre_shape_ik": {"seconds": round(ik_seconds, 5), "position_residual": ik_above.position_residual,
+                             "rotation_residual": ik_above.rotation_residual, "iterations": ik_above.iterations},
+            "squeeze_separation": {"quantity": quantity, "values": values, "monotone": bool(np.all(np.diff(values) <= 0))},
+        }
+        return phases, notes
+
     def close(self, q_start, joints, values, contact_links):
         """Close the gripper joints through ``values`` (decreasing) until a contact link touches the object."""
         squeeze, began = [q_start], time.perf_counter()
@@ -273,18 +289,8 @@ class RingPlan(_DownwardGripperPlan):
         lower = robot.limits()[0][robot.index(finger_joints[0])]
         half_spreads = np.linspace(0.5 * spread, lower, self.settings["squeeze_steps"])
         squeeze, squeeze_s, contact, values = self.close(insertion[-1], [(n, 1.0) for n in finger_joints], half_spreads, finger_links)
-        spreads = [2 * v for v in values]
-        phases = [
-            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
-            Phase("insertion", insertion[1:], tracking_s),
-            Phase("squeeze", squeeze, squeeze_s, {"contact": {"spread": 2 * contact["value"], "links": contact["links"]}}),
-        ]
-        notes = {
-            "pre_shape_ik": {"seconds": round(ik_seconds, 5), "position_residual": ik_above.position_residual,
-                             "rotation_residual": ik_above.rotation_residual, "iterations": ik_above.iterations},
-            "squeeze_separation": {"quantity": "finger spread", "values": spreads, "monotone": bool(np.all(np.diff(spreads) <= 0))},
-            "tip_height": {"value": self.s_pre, "caged_max": self.caged_max, "kept": self.s_pre <= self.caged_max},
-        }
+        phases, notes = self.report(ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, values, "spread")
+        notes["tip_height"] = {"value": self.s_pre, "caged_max": self.caged_max, "kept": self.s_pre <= self.caged_max}
         return phases, notes
 
 
@@ -310,18 +316,9 @@ class FourPinPlan(_DownwardGripperPlan):
         lower = max(robot.limits()[0][robot.index(j.name)] for j in pins)
         openings = np.linspace(0.5 * self.s_pre, lower, self.settings["squeeze_steps"])
         squeeze, squeeze_s, contact, values = self.close(insertion[-1], [(j.name, 1.0) for j in pins], openings, [j.child for j in pins])
-        values = [2 * v for v in values]
-        phases = [
-            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
-            Phase("insertion", insertion[1:], tracking_s),
-            Phase("squeeze", squeeze, squeeze_s, {"contact": {"opening": 2 * contact["value"], "links": contact["links"]}}),
-        ]
-        notes = {
-            "pre_shape_ik": {"seconds": round(ik_seconds, 5), "position_residual": ik_above.position_residual,
-                             "rotation_residual": ik_above.rotation_residual, "iterations": ik_above.iterations},
-            "squeeze_separation": {"quantity": "opening a", "values": values, "monotone": bool(np.all(np.diff(values) <= 0)),
-                                   "caged_max": self.caged_max, "all_within_cage": bool(max(values) <= self.caged_max)},
-        }
+        phases, notes = self.report(ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, values, "opening")
+        separation = notes["squeeze_separation"]
+        separation.update(caged_max=self.caged_max, all_within_cage=bool(max(separation["values"]) <= self.caged_max))
         return phases, notes
 
 

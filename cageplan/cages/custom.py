@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from ..scene import Body, CageFamily, centred_object
 
 keys = ("effectors", "contact_separation", "analytic")
