@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -163,7 +164,7 @@ def run_one(settings: dict, out_dir: Path, stdout) -> None:
     phases, notes = planner(robot, cage, settings, s_pre, caged_max).run(initial)
     trajectory = time_parameterize(robot, np.vstack([p.waypoints for p in phases]))
     write_trajectory(out_dir, robot, trajectory, phases, notes | {
-        "cage": {"config": str(settings["cage_config"]), "name": cage.name, "type": cage.type, "caged_max": caged_max, "s_pre": s_pre},
+        "cage": {"config": os.path.relpath(settings["cage_config"]), "name": cage.name, "type": cage.type, "caged_max": caged_max, "s_pre": s_pre},
         "robot": robot.name,
         "total_planning_s": round(time.perf_counter() - began, 4),
     })
