@@ -121,6 +121,7 @@ class CageSummary:
     trials: int
     time_limit: float
     margin: float
+    contact_tolerance: float
     resolution: float
     analytic: dict
 
@@ -143,6 +144,7 @@ class CageSummary:
             "trials": self.trials,
             "time_limit": self.time_limit,
             "margin": self.margin,
+            "contact_tolerance": self.contact_tolerance,
             "resolution": self.resolution,
         }
         row.update(self.analytic)
@@ -173,6 +175,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         v is Verdict.NO_ESCAPE_FOUND and escape_min is not None and s > escape_min for s, v in verdicts.items()
     )
     margins = [float(r["margin"]) for r in rows if r.get("margin") is not None]
+    contacts = [float(r["contact_tolerance"]) for r in rows if r.get("contact_tolerance") is not None]
     resolutions = [float(r["resolution"]) for r in rows if r.get("resolution") is not None]
     return CageSummary(
         cage=cage.name,
@@ -191,6 +194,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         trials=cage.planner.trials,
         time_limit=cage.planner.time_limit,
         margin=max(margins) if margins else 0.0,
+        contact_tolerance=max(contacts) if contacts else 0.0,
         resolution=min(resolutions) if resolutions else float("nan"),
         analytic=dict(cage.family.analytic),
     )

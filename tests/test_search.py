@@ -16,7 +16,7 @@ def fake_cage(search="sweep"):
 
 def rows_for(verdicts: dict):
     return [
-        {"separation": s, "verdict": v.value, "time_s": 0.5, "margin": 1e-5, "resolution": 1e-3}
+        {"separation": s, "verdict": v.value, "time_s": 0.5, "margin": 1e-5, "contact_tolerance": 2e-5, "resolution": 1e-3}
         for s, vs in verdicts.items()
         for v in vs
     ]
@@ -63,6 +63,7 @@ def test_sweep_summary_values_and_monotone_flag():
     assert summary.queries == 8 and summary.time_s == pytest.approx(4.0)
     row = summary.row()
     assert row["analytic_caged_max"] == 0.02 and row["contact_separation"] == 0.01
+    assert row["contact_tolerance"] == 2e-5 and row["margin"] == 1e-5
 
 
 def test_summary_cells_that_do_not_exist_are_none():

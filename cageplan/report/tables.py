@@ -101,8 +101,9 @@ def markdown(summaries, provenance: dict, plots: dict) -> str:
             f"## {s.cage}",
             "",
             f"Budget per query: planners {', '.join(s.planners)} (cycled over {s.trials} trials), "
-            f"{s.time_limit:g} s each; search `{s.search}`; planning margin ε = {s.margin:.3g} {s.units} "
-            f"(biases `escape_min` up by at most about 2ε); final resolution {s.resolution:.3g} {s.units}.",
+            f"{s.time_limit:g} s each; search `{s.search}`; final resolution {s.resolution:.3g} {s.units}. "
+            f"Contact tolerance δ = {s.contact_tolerance:.3g} {s.units}: escapes are certified for the object eroded "
+            f"by δ, so they may pass gaps up to 2δ narrower than the object; planning margin ε = {s.margin:.3g} {s.units}.",
         ]
         if s.analytic:
             lines.append("")
