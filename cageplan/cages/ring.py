@@ -23,7 +23,7 @@ from ..scene import Body, CageFamily, centred_object
 
 log = logging.getLogger(__name__)
 
-keys = ("finger", "holes", "palm_thickness", "table_thickness")
+keys = ("finger", "holes", "palm_thickness", "table_thickness", "top_view_image")
 required = ("finger",)
 
 
@@ -68,7 +68,8 @@ def build(problems, path, raw, obj, object_pose, environment):
     thickness = {}
     for key in ("palm_thickness", "table_thickness"):
         thickness[key] = problems.number(f"{path}.{key}", raw[key], positive=True) if key in raw else None
-    if finger is None or obj is None or holes_raw is None:
+    camera_spec = _parse_image(problems, f"{path}.top_view_image", raw.get("top_view_image")) if "top_view_image" in raw else None
+    if finger is None or obj is None or holes_raw is None or ("top_view_image" in raw and camera_spec is None):
         return None
     if finger.shape.kind != "cylinder":
         problems.add(f"{path}.finger", f"ring fingers must be cylinders, got {finger.shape.kind} in {finger.path.name}")
@@ -77,7 +78,13 @@ def build(problems, path, raw, obj, object_pose, environment):
     body = centred_object(obj.name, obj.shape, object_pose)
     mesh = obj.shape.to_trimesh().copy()
     mesh.apply_transform(object_pose)
-    silhouette = top_view(mesh.vertices, mesh.faces)
+    if camera_spec is None:
+        silhouette = top_view(mesh.vertices, mesh.faces)
+    else:  # the holes (and so the finger placement) come from the picture
+        from ..vision import silhouette_from_image
+
+        image, camera = camera_spec
+        silhouette = silhouette_from_image(image, camera)
     radius = finger.shape.param("radius")
     holes = through_holes(silhouette, min_area=np.pi * radius * radius)
     usable = [i for i, h in enumerate(holes) if h.inscribed_radius > radius]
@@ -154,6 +161,29 @@ def build(problems, path, raw, obj, object_pose, environment):
         silhouette=silhouette,
         band_profiles=tuple(profiles),
     )
+
+
+def _parse_image(problems, path, raw):
+    """``top_view_image: {file, pixels_per_metre, origin: [x, y]}`` -> (image, TopViewCamera) or None."""
+    from ..errors import GeometryError
+    from ..vision import TopViewCamera, load_image
+
+    raw = problems.mapping(path, raw, ("file", "pixels_per_metre", "origin"), required=("file", "pixels_per_metre", "origin"))
+    if raw is None or not all(k in raw for k in ("file", "pixels_per_metre", "origin")):
+        return None
+    scale = problems.number(f"{path}.pixels_per_metre", raw["pixels_per_metre"], positive=True)
+    origin = problems.vector(f"{path}.origin", raw["origin"], 2)
+    if not isinstance(raw["file"], str):
+        problems.add(f"{path}.file", f"must be an image file path, got {raw['file']!r}")
+        return None
+    try:
+        image = load_image(problems.base_dir / raw["file"])
+    except GeometryError as exc:
+        problems.add(f"{path}.file", str(exc))
+        return None
+    if scale is None or origin is None:
+        return None
+    return image, TopViewCamera(scale, origin)
 
 
 def _finger_position(hole, radius: float) -> np.ndarray:
