@@ -30,11 +30,6 @@ class Body:
     shape: Shape
     pose: np.ndarray
 
-    def world_vertices(self) -> np.ndarray:
-        """Mesh vertices in the world frame, (n, 3) float."""
-        vertices = self.shape.local_vertices()
-        return vertices @ self.pose[:3, :3].T + self.pose[:3, 3]
-
     def bounding_sphere(self) -> tuple[np.ndarray, float]:
         """World centre and radius of a sphere containing the body."""
         center, radius = self.shape.bounding_center_radius()

@@ -13,8 +13,6 @@ The object is the only moving body. Two versions of it are kept (see
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
-
 import numpy as np
 
 from .geometry.shapes import Shape
@@ -67,23 +65,6 @@ def fcl_transform(pose: np.ndarray):
     return fcl.Transform(np.asarray(pose[:3, :3], dtype=np.float64), np.asarray(pose[:3, 3], dtype=np.float64))
 
 
-@dataclass(frozen=True)
-class Contact:
-    """A pair found in contact or collision.
-
-    Attributes
-    ----------
-    body : str
-        The obstacle's name.
-    distance : float
-        Signed distance (negative: penetration depth, where FCL can tell;
-        meshes report -1 for any penetration).
-    """
-
-    body: str
-    distance: float
-
-
 class CollisionWorld:
     """FCL objects of one Scene.
 
@@ -119,7 +100,6 @@ class CollisionWorld:
         self._quat = np.array([1.0, 0.0, 0.0, 0.0])
         self._request = fcl.CollisionRequest()
         self._result = fcl.CollisionResult()
-        self._distance_request = fcl.DistanceRequest(enable_signed_distance=True)
         # Unsigned distances: python-fcl's signed (GJK/EPA) distance overshoots
         # a sphere-box gap by ~2e-6 here, the unsigned one is exact. A lower
         # bound is what conservative advancement needs; depth is not.
@@ -166,16 +146,6 @@ class CollisionWorld:
                     hits.append(self.names[index])
                     break
         return sorted(set(hits), key=hits.index)
-
-    def contacts(self, position, quat) -> list[Contact]:
-        """Signed distance of the certified shape to each obstacle, nearest first."""
-        self._place(self._object, position, quat)
-        nearest: dict[int, float] = {}
-        for index, obstacle in self._obstacles:
-            for obj in self._object:
-                d = self._fcl.distance(obj, obstacle, self._distance_request, self._fcl.DistanceResult())
-                nearest[index] = min(nearest.get(index, np.inf), d)
-        return sorted((Contact(self.names[i], float(d)) for i, d in nearest.items()), key=lambda c: c.distance)
 
     def clearance(self, position, quat) -> float:
         """Smallest signed distance of the certified shape to any obstacle (<= 0: deeper than δ)."""
