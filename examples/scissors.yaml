@@ -30,3 +30,11 @@ cages:
     object: ycb_scissors
     finger: ../effectors/ring_finger.yaml
     separation: {start: 0.008, stop: 0.018, step: 0.001}
+  - name: parametric-open-closing
+    # the closing motion at a fixed 5 mm tip height: s is the finger spread, from the hole centres down to contact
+    type: ring
+    object: scissors_open
+    finger: ../effectors/ring_finger.yaml
+    mode: spread
+    tip_height: 0.005
+    separation: {start: 0.056, stop: 0.064, step: 0.002}

@@ -119,3 +119,43 @@ def test_ring_cage_errors(write_config, tmp_path):
         "cages[0].holes: holes [3] do not exist or cannot take a finger of radius 0.004; found: "
         "[0] area 0.003212, inscribed radius 0.03196"
     ]
+
+
+SPREAD = f"""
+units: m
+objects:
+  scissors: {{mesh: {OBJECTS / 'scissors_open.stl'}}}
+cages:
+  - name: closing
+    type: ring
+    object: scissors
+    finger: {FINGER}
+    mode: spread
+    tip_height: 0.004
+    separation: {{values: [0.06]}}
+"""
+
+
+def test_spread_mode_closes_the_fingers_at_a_fixed_tip_height(write_config):
+    family = load_config(write_config(SPREAD)).cages[0].family
+    (_, a, _), (_, b, _) = family.fingers
+    hole_spread = float(np.linalg.norm(a - b))
+    contact = family.contact_separation
+    assert 0.05 < contact < hole_spread
+    scene = family.scene(contact + 0.001)
+    tips = [body.pose[2, 3] - 0.5 * body.shape.param("height") for body in scene.effectors if body.name != "palm"]
+    assert tips == pytest.approx([family.table_top + 0.004] * 2)
+    fingers = [body.pose[:2, 3] for body in scene.effectors if body.name != "palm"]
+    assert np.linalg.norm(fingers[0] - fingers[1]) == pytest.approx(contact + 0.001)
+    # the tip stays below the 6 mm band: no escape anywhere along the closing motion
+    for spread in (contact + 0.001, hole_spread):
+        result = run_query(family.scene(spread), QuerySettings(planner="RRT", time_limit=1.0, seed=3))
+        assert result.verdict is Verdict.NO_ESCAPE_FOUND
+
+
+def test_spread_mode_needs_a_tip_height(write_config):
+    with pytest.raises(ConfigError) as error:
+        load_config(write_config(SPREAD.replace("    tip_height: 0.004\n", "")))
+    assert error.value.problems == [
+        "cages[0].tip_height: required key is missing (mode: spread closes the fingers at a fixed tip height)"
+    ]

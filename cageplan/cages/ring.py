@@ -6,6 +6,12 @@ holes come from the object's top-view silhouette (interior rings); the
 handle pair is the pair of holes whose fitted ellipses' axes differ least.
 The separation ``s`` is the fingertip height above the table
 (``contact_separation = 0``): the whole gripper moves up by ``s``.
+
+With ``mode: spread`` (two fingers), ``s`` is instead the distance between
+the fingers, which close symmetrically along the line between the holes at
+the fixed ``tip_height``: the closing motion that turns the cage into a
+grasp. ``contact_separation`` is then the spread at which a closing finger
+first touches the object.
 """
 
 from __future__ import annotations
@@ -23,7 +29,8 @@ from ..scene import Body, CageFamily, centred_object
 
 log = logging.getLogger(__name__)
 
-keys = ("finger", "holes", "palm_thickness", "table_thickness", "top_view_image")
+keys = ("finger", "holes", "palm_thickness", "table_thickness", "top_view_image", "mode", "tip_height")
+MODES = ("height", "spread")
 required = ("finger",)
 
 
@@ -42,12 +49,22 @@ class RingFamily(CageFamily):
     used_holes: tuple = ()
     silhouette: object = None
     band_profiles: tuple = ()
+    mode: str = "height"
+    tip_height: float = 0.0
+
+    def finger_positions(self, separation: float) -> list:
+        """(x, y) of each finger at separation ``s`` (fixed in height mode, ``s`` apart in spread mode)."""
+        if self.mode == "height":
+            return [xy for _, xy, _ in self.fingers]
+        (_, a, _), (_, b, _) = self.fingers
+        middle, direction = 0.5 * (a + b), (a - b) / np.linalg.norm(a - b)
+        return [middle + 0.5 * separation * direction, middle - 0.5 * separation * direction]
 
     def effectors_at(self, separation: float) -> tuple:
-        tip = self.table_top + separation
+        tip = self.table_top + (separation if self.mode == "height" else self.tip_height)
         bodies = [
             Body(name, shape, pose_matrix([xy[0], xy[1], tip + 0.5 * self.finger_length]))
-            for name, xy, shape in self.fingers
+            for (name, _, shape), xy in zip(self.fingers, self.finger_positions(separation))
         ]
         palm_z = tip + self.finger_length + 0.5 * self.palm_thickness
         palm_pose = pose_matrix([self.palm_xy[0], self.palm_xy[1], palm_z], rpy_to_matrix([0, 0, self.palm_yaw_deg]))
@@ -68,8 +85,19 @@ def build(problems, path, raw, obj, object_pose, environment):
     thickness = {}
     for key in ("palm_thickness", "table_thickness"):
         thickness[key] = problems.number(f"{path}.{key}", raw[key], positive=True) if key in raw else None
+    mode = problems.choice(f"{path}.mode", raw.get("mode", "height"), MODES) or "height"
+    tip_height = None
+    if mode == "spread":
+        if "tip_height" not in raw:
+            problems.add(f"{path}.tip_height", "required key is missing (mode: spread closes the fingers at a fixed tip height)")
+        else:
+            tip_height = problems.number(f"{path}.tip_height", raw["tip_height"], nonnegative=True)
+    elif "tip_height" in raw:
+        problems.add(f"{path}.tip_height", "only used with mode: spread (in height mode the separation is the tip height)")
     camera_spec = _parse_image(problems, f"{path}.top_view_image", raw.get("top_view_image")) if "top_view_image" in raw else None
     if finger is None or obj is None or holes_raw is None or ("top_view_image" in raw and camera_spec is None):
+        return None
+    if mode == "spread" and tip_height is None:
         return None
     if finger.shape.kind != "cylinder":
         problems.add(f"{path}.finger", f"ring fingers must be cylinders, got {finger.shape.kind} in {finger.path.name}")
@@ -144,7 +172,10 @@ def build(problems, path, raw, obj, object_pose, environment):
     }
     log.info("ring cage %s: holes %s, band thinnest %s", path, used, [round(p.thinnest, 6) for p in profiles])
     shape = Shape.primitive("cylinder", radius=radius, height=length)
-    return RingFamily(
+    if mode == "spread" and len(used) != 2:
+        problems.add(f"{path}.mode", f"spread mode needs two fingers (two usable holes), got {len(used)}")
+        return None
+    family = RingFamily(
         object=body,
         environment=tuple(Body(b.name, b.shape, b.pose) for b in environment) + (table,),
         contact_separation=0.0,
@@ -160,7 +191,46 @@ def build(problems, path, raw, obj, object_pose, environment):
         used_holes=used,
         silhouette=silhouette,
         band_profiles=tuple(profiles),
+        mode=mode,
+        tip_height=float(tip_height or 0.0),
     )
+    if mode == "spread":
+        from dataclasses import replace
+
+        family = replace(family, contact_separation=_closing_contact(family))
+    return family
+
+
+def _closing_contact(family) -> float:
+    """Spread at which the closing fingers first touch the object.
+
+    Scans down from the hole centres' spread in quarter-radius steps (the
+    collision-free set need not be an interval: fingers can pass a handle's
+    band into empty space), then bisects the first free-to-touching step.
+    """
+    from ..geometry.transforms import matrix_to_quat
+    from ..scene import Scene
+    from ..world import CollisionWorld
+
+    pose = family.object.pose
+    position, quat = pose[:3, 3], matrix_to_quat(pose[:3, :3])
+
+    def touches(spread: float) -> bool:
+        fingers = tuple(b for b in family.effectors_at(spread) if b.name != "palm")
+        return bool(CollisionWorld(Scene(family.object, fingers, (), spread)).colliding(position, quat))
+
+    (_, a, _), (_, b, _) = family.fingers
+    radius = family.fingers[0][2].param("radius")
+    high = float(np.linalg.norm(a - b))  # the hole centres: free
+    low = high
+    while not touches(low):
+        high, low = low, low - 0.25 * radius
+        if low <= 2.0 * radius:  # closed to fingers side by side without touching
+            return 2.0 * radius
+    while high - low > 1e-6 * high:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if touches(middle) else (low, middle)
+    return float(high)
 
 
 def _parse_image(problems, path, raw):

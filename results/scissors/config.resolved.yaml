@@ -48,6 +48,16 @@ raw:
       start: 0.008
       stop: 0.018
       step: 0.001
+  - name: parametric-open-closing
+    type: ring
+    object: scissors_open
+    finger: ../effectors/ring_finger.yaml
+    mode: spread
+    tip_height: 0.005
+    separation:
+      start: 0.056
+      stop: 0.064
+      step: 0.002
 cages:
 - name: parametric-open-2-fingers
   type: ring
@@ -173,3 +183,29 @@ cages:
     margin: null
     clearance_floor: null
   config_hash: 694851bd5e02a1bf
+- name: parametric-open-closing
+  type: ring
+  object: scissors_open
+  search: sweep
+  separations:
+  - 0.056
+  - 0.058
+  - 0.06
+  - 0.062
+  - 0.064
+  tolerance: 0.000125
+  contact_separation: 0.055131874323498205
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 2.0
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 97e855914118f180
