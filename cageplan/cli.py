@@ -38,6 +38,14 @@ def _parser() -> argparse.ArgumentParser:
     pairs.add_argument("--json", action="store_true", help="JSON with contact frames instead of a table")
     pairs.add_argument("-v", "--verbose", action="count", default=0)
 
+    holes = sub.add_parser("holes", help="through-holes of an object in a top-view picture (and the handle pair)")
+    holes.add_argument("image", type=Path, help="top-view image (PNG, JPEG, ...)")
+    holes.add_argument("--pixels-per-metre", type=float, required=True, help="camera scale")
+    holes.add_argument("--origin", type=float, nargs=2, default=(0.0, 0.0), metavar=("X", "Y"),
+                       help="table point (m) at the image's top-left corner")
+    holes.add_argument("--min-area", type=float, default=1e-6, help="smallest hole area reported (m^2)")
+    holes.add_argument("-v", "--verbose", action="count", default=0)
+
     plan = sub.add_parser("plan", help="plan the arm's approach-and-squeeze trajectory for a verified cage")
     plan.add_argument("plan", type=Path, help="plan YAML (robot, cage reference, effector links, initial configuration)")
     plan.add_argument("--out", type=Path, default=None, help="output folder (default results/<plan stem>/)")
@@ -87,6 +95,8 @@ def main(argv=None) -> int:
             return verify(args)
         if args.command == "pairs":
             return list_pairs(args)
+        if args.command == "holes":
+            return list_holes(args)
         if args.command == "plan":
             from .arm.plan import run_plan
             from .errors import PlanningFailure
@@ -191,6 +201,31 @@ def list_pairs(args) -> int:
         lines.append(
             f"{pair.kind:<14} {number:>3} {pair.separation:>12.6g}  {point(a.point):<30} {point(b.point):<30} {list(a.element)} / {list(b.element)}"
         )
+    sys.stdout.write("\n".join(lines) + "\n")
+    return EXIT_OK
+
+
+def list_holes(args) -> int:
+    import numpy as np
+
+    from .errors import ConfigError, GeometryError
+    from .geometry.silhouette import handle_pair
+    from .vision import TopViewCamera, holes_from_image, load_image
+
+    if args.pixels_per_metre <= 0:
+        raise ConfigError([f"--pixels-per-metre: must be > 0, got {args.pixels_per_metre:g}"], source="command line")
+    try:
+        image = load_image(args.image)
+    except GeometryError as exc:
+        raise ConfigError([str(exc)], source="command line") from None
+    holes = holes_from_image(image, TopViewCamera(args.pixels_per_metre, np.asarray(args.origin)), args.min_area)
+    pair = handle_pair(holes)
+    lines = [f"{args.image.name}: {len(holes)} through-holes; handle pair {list(pair)}",
+             f"{'#':>3} {'area_mm2':>10} {'centre_x':>10} {'centre_y':>10} {'major_mm':>9} {'minor_mm':>9} {'angle':>7}"]
+    for index, hole in enumerate(holes):
+        e = hole.ellipse
+        lines.append(f"{index:>3} {hole.area * 1e6:>10.1f} {e.center[0]:>10.5f} {e.center[1]:>10.5f} "
+                     f"{2e3 * e.semi_major:>9.2f} {2e3 * e.semi_minor:>9.2f} {e.angle_deg:>7.1f}")
     sys.stdout.write("\n".join(lines) + "\n")
     return EXIT_OK
 

@@ -71,3 +71,20 @@ cages:
     with pytest.raises(ConfigError) as error:
         load_config(write_config(text))
     assert error.value.problems == [f"cages[0].top_view_image.file: {tmp_path / 'top.png'}: not a readable image"]
+
+
+def test_holes_command_lists_the_holes_of_a_picture(tmp_path, capsys):
+    from cageplan.cli import main
+
+    mesh = trimesh.load(REPO / "objects" / "scissors_closed.stl")
+    image, camera = render_top_view(mesh, PPM)
+    cv2.imwrite(str(tmp_path / "top.png"), image)
+    origin = [str(v) for v in camera.origin]
+    assert main(["holes", str(tmp_path / "top.png"), "--pixels-per-metre", str(PPM), "--origin", *origin]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "top.png: 3 through-holes; handle pair [0, 1]"
+    centres = [(float(line.split()[2]), float(line.split()[3])) for line in lines[2:4]]
+    assert centres[0] == pytest.approx((-0.058, 0.020), abs=2e-4)
+    assert centres[1] == pytest.approx((-0.058, -0.020), abs=2e-4)
+    assert main(["holes", str(tmp_path / "missing.png"), "--pixels-per-metre", "4000"]) == 2
+    assert capsys.readouterr().err == f"error: command line: 1 configuration error\n  {tmp_path / 'missing.png'}: image file not found\n"
