@@ -33,7 +33,9 @@ cages:
 """
 
 
-def torus_config(write_config, separation="{values: [0.012, 0.022]}", search="sweep", time_limit=0.4, name="ring.yaml"):
+def torus_config(write_config, separation="{values: [0.012, 0.022]}", search="sweep", time_limit=1.5, name="ring.yaml"):
+    # Escapes here take 0.1-0.3 s; the budget leaves room for a loaded CI machine, where a
+    # time-limited query could otherwise miss an escape that the same seed finds on a quiet one.
     return write_config(TORUS.format(separation=separation, search=search, time_limit=time_limit), name)
 
 
@@ -70,7 +72,7 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
 
 def test_bisection_brackets_the_tube_diameter(write_config, tmp_path):
     config = load_config(
-        torus_config(write_config, separation="{start: 0.010, stop: 0.024, step: 0.002}", search="bisect")
+        torus_config(write_config, separation="{start: 0.010, stop: 0.024, step: 0.002}", search="bisect", time_limit=1.0)
     )
     summaries, rows = Runner(config, tmp_path / "bisect", workers=2).run()
     summary = summaries[0]

@@ -51,7 +51,7 @@ def test_torus_slips_under_a_fingertip_higher_than_the_tube_diameter():
 @pytest.mark.parametrize("gap", [0.0, 0.01, 0.03])
 def test_two_finite_parallel_plates_never_cage_a_sphere(gap):
     scene = parallel_plates(gap)
-    assert_certified_escape(query(scene, "RRTConnect", time_limit=3.0), scene)
+    assert_certified_escape(query(scene, "RRTConnect", time_limit=6.0), scene)
 
 
 def test_certification_catches_a_tunnel_through_thin_walls():

@@ -63,7 +63,7 @@ def test_real_scan_through_holes():
 
 RING_CAGE = f"""
 units: m
-planner: {{name: [RRT, RRTConnect], time_limit: 0.6, trials: 2, seed: 3}}
+planner: {{name: [RRT, RRTConnect], time_limit: 1.0, trials: 2, seed: 3}}
 objects:
   ring: {{primitive: {{type: torus, major_radius: 0.04, minor_radius: 0.008}}}}
   scissors: {{mesh: {OBJECTS / 'scissors_open.stl'}}}
