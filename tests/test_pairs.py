@@ -6,7 +6,14 @@ import numpy as np
 import pytest
 import trimesh
 
-from cageplan.cages.pairs import cup_pair_caged_max, cup_plate_caged_max
+from cageplan.analytic.pairs import (
+    EdgeSpan,
+    Trough,
+    cup_pair_caged_max,
+    cup_plate_caged_max,
+    mouth_bounds,
+    trough_pair_caged_max,
+)
 from cageplan.cli import main
 from cageplan.config import load_config
 from cageplan.geometry.hull import element_pairs
@@ -118,17 +125,21 @@ definitions:
   - &trough {REPO / 'effectors' / 'half_cylinder.yaml'}
   - &cup {REPO / 'effectors' / 'hemispherical_cup.yaml'}
   - &large_plate {REPO / 'effectors' / 'plate_large.yaml'}
+  - &long_trough {REPO / 'effectors' / 'half_cylinder_long.yaml'}
 objects:
   tetrahedron: {{mesh: {REPO / 'objects' / 'tetrahedron.stl'}}}
   cone: {{mesh: {REPO / 'objects' / 'cone.stl'}}}
   spindle: {{mesh: {REPO / 'objects' / 'spindle.stl'}}}
   pyramid: {{mesh: {REPO / 'objects' / 'pyramid.stl'}}}
+  rock: {{mesh: {REPO / 'objects' / 'rock.stl'}}}
 cages:
   - {{name: vv, type: vertex-vertex, object: tetrahedron, object_pose: POSE, effectors: [*ring, *ring], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: vf, type: vertex-face, object: tetrahedron, object_pose: POSE, effectors: [*cup, *plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: ee, type: edge-edge, object: tetrahedron, object_pose: POSE, effectors: [*trough, *trough], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: cone-cup, type: vertex-face, object: cone, object_pose: POSE, effectors: [*cup, *plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: pyramid-cup-plate, type: vertex-face, object: pyramid, object_pose: POSE, effectors: [*cup, *large_plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+  - {{name: ee-long, type: edge-edge, object: tetrahedron, object_pose: POSE, effectors: [*long_trough, *long_trough], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
+  - {{name: rock-ee, type: edge-edge, object: rock, object_pose: POSE, effectors: [*long_trough, *long_trough], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: spindle-cups, type: vertex-vertex, object: spindle, object_pose: POSE, effectors: [*cup, *cup], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
 """
 MOVED = "{position: [0.3, -0.2, 0.5], rpy: [30, -50, 110]}"
@@ -192,3 +203,91 @@ def test_no_escape_below_the_analytic_cup_plate_bound(write_config):
     for planner in ("RRT", "RRTConnect", "KPIECE1"):
         result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=6))
         assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner
+
+
+TROUGH_RADIUS = 0.025
+
+
+def relaxed_mouth_separations(length, cos_angle, segments, troughs, rotations):
+    """Brute force over object orientations: the separation each needs for an end of segment 1 at A's mouth.
+
+    Object frame: c1 at the origin, u1 = x, n = z, c2 = h n, u2 in the xy-plane
+    at the pair's angle. Only the vertical constraints of the bound's
+    derivation are imposed: each segment rises by at most its trough's radius.
+    """
+    u1 = np.array([1.0, 0.0, 0.0])
+    u2 = np.array([cos_angle, np.sqrt(1.0 - cos_angle**2), 0.0])
+    needed = []
+    for rotation in rotations:
+        ends_1 = np.array([t * (rotation @ u1) for t in segments[0]])
+        ends_2 = np.array([length * rotation[:, 2] + t * (rotation @ u2) for t in segments[1]])
+        z1, z2 = ends_1[:, 2], ends_2[:, 2]
+        if np.ptp(z1) > troughs[0].radius or np.ptp(z2) > troughs[1].radius or rotation[2, 2] <= 0:
+            continue
+        lift = troughs[0].radius - z1.max()  # the higher end of segment 1 at A's mouth
+        needed.append(lift + z2.max())  # segment 2 below B's bottom line
+    return np.array(needed)
+
+
+def test_edge_edge_mouth_bound_is_the_minimum_over_orientations():
+    from scipy.spatial.transform import Rotation
+
+    length, cos_angle = 0.06, 0.5
+    segments = ((-0.04, 0.07), (-0.05, 0.03))
+    troughs = (Trough(TROUGH_RADIUS, 0.4), Trough(0.02, 0.4))
+    bound_a, _ = mouth_bounds(length, cos_angle, segments, troughs)
+    rotations = Rotation.from_rotvec(np.random.default_rng(3).normal(scale=0.25, size=(40000, 3))).as_matrix()
+    needed = relaxed_mouth_separations(length, cos_angle, segments, troughs, rotations)
+    assert len(needed) > 5000
+    assert needed.min() >= bound_a - 1e-12  # no orientation beats the closed form
+    assert needed.min() < bound_a + 1e-3  # and the closed form is attained, not just a lower bound
+
+
+def test_edge_edge_bound_of_the_regular_tetrahedron():
+    # Both mouths: R + h sqrt(1 - (R/a)^2) - R/2, with the edge tilted until it rises by R.
+    a, h = 0.1, 0.1 / np.sqrt(2)
+    expected = TROUGH_RADIUS / 2 + h * np.sqrt(1 - (TROUGH_RADIUS / a) ** 2)
+    spans = (EdgeSpan(a / 2, a / 2), EdgeSpan(a / 2, a / 2))
+    long_troughs = (Trough(TROUGH_RADIUS, 0.3), Trough(TROUGH_RADIUS, 0.3))
+    assert trough_pair_caged_max(h, 0.0, spans, long_troughs) == pytest.approx(expected, abs=1e-12)
+    # In 150 mm troughs an edge end can reach an open end while the object is held: no bound.
+    short_troughs = (Trough(TROUGH_RADIUS, 0.15), Trough(TROUGH_RADIUS, 0.15))
+    assert trough_pair_caged_max(h, 0.0, spans, short_troughs) is None
+    assert trough_pair_caged_max(h, 1.0, spans, long_troughs) is None  # parallel edges roll
+
+
+def test_edge_edge_builder_reports_the_bound_only_where_it_holds(write_config):
+    moved = cages(write_config, MOVED)
+    a, h = 0.1, 0.1 / np.sqrt(2)
+    expected = TROUGH_RADIUS / 2 + h * np.sqrt(1 - (TROUGH_RADIUS / a) ** 2)
+    assert moved["ee-long"].family.analytic["analytic_caged_max"] == pytest.approx(expected, abs=1e-6)
+    assert "analytic_caged_max" not in moved["ee"].family.analytic  # 150 mm troughs
+    assert "analytic_caged_max" not in moved["rock-ee"].family.analytic  # its hull edge bridges a concavity
+
+
+def lift_and_slide(family, separation, trough_radius):
+    """The escape the edge-edge bound leaves room for: lift edge 1 over A's rim, slide along edge 2, out of B's end."""
+    scene = family.scene(separation)
+    start = scene.object.pose[:3, 3]
+    up, along = family.contact_frames[0][:3, 2], family.contact_frames[1][:3, 0]
+    back_off = 0.5 * (separation - family.contact_separation)
+    lift = 0.5 * trough_radius  # midway between the rim (R - back_off) and B's bottom (back_off)
+    quat = matrix_to_quat(scene.object.pose[:3, :3])
+    points = [start, start + lift * up, start + lift * up + 0.4 * along]
+    return scene, np.array([np.concatenate([p, quat]) for p in points])
+
+
+def test_no_escape_below_the_edge_edge_bound_and_a_lift_escape_above_contact_plus_radius(write_config):
+    from cageplan.certify import certify_path
+
+    family = cages(write_config, MOVED)["ee-long"].family
+    bound = family.analytic["analytic_caged_max"]
+    for planner in ("RRT", "RRTConnect", "KPIECE1"):
+        result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=7))
+        assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner
+    # The bound is not the threshold: once s > contact + R, lifting edge 1 over its rim frees the object.
+    for separation, certified in ((family.contact_separation + TROUGH_RADIUS + 0.003, True), (bound - 0.002, False)):
+        scene, path = lift_and_slide(family, separation, TROUGH_RADIUS)
+        world = CollisionWorld(scene, contact=1e-6)
+        certificate = certify_path(path, world.clearance, scene.object.shape.bounding_center_radius()[1], 1e-7)
+        assert certificate.certified is certified, (separation, certificate.reason)

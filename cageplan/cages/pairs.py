@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..analytic.pairs import EdgeSpan, Trough, cup_pair_caged_max, cup_plate_caged_max, trough_pair_caged_max
 from ..geometry.hull import element_pairs
 from ..geometry.transforms import pose_matrix
 from ..scene import Body, CageFamily, centred_object
@@ -54,62 +55,6 @@ class PairFamily(CageFamily):
         for frame, (name, shape, offset) in zip(self.contact_frames, self.effector_shapes):
             bodies.append(Body(name, shape, frame @ pose_matrix([0.0, 0.0, -back_off]) @ offset))
         return tuple(bodies)
-
-
-def cup_pair_caged_max(length: float, radius_a: float, radius_b: float) -> float | None:
-    """Sufficient caging bound of a vertex–vertex pair in two hemispherical cups.
-
-    Derivation. Let the cups' inner poles be ``s`` apart on the pair line,
-    with inner radii ``ρa``, ``ρb``, and let the object's vertices ``u``, ``v``
-    (``|u - v| = d`` for ever: the object is rigid) start at the poles. A
-    cup's inside is a half-ball bounded by its solid wall and its mouth
-    disc; a point of the object inside it can leave only through the mouth.
-    Escaping needs one vertex to leave first (or both at once), say ``u``
-    crossing mouth A while ``v`` is still in half-ball B. The farthest a point
-    of mouth A (radius ``ρa``, its centre ``m = s - ρa - ρb`` from B's centre)
-    can be from half-ball B is ``sqrt(m² + ρa²) + ρb``. So while
-    ``d > sqrt(m² + ρa²) + ρb`` and ``d > sqrt(m² + ρb²) + ρa`` no escape
-    exists, i.e. for every ``s < ρa + ρb + min(sqrt((d-ρb)² - ρa²), sqrt((d-ρa)² - ρb²))``.
-
-    Returns
-    -------
-    caged_max : float or None
-        ``None`` when ``d <= ρa + ρb`` (the bound is empty).
-    """
-    first, second = (length - radius_b) ** 2 - radius_a**2, (length - radius_a) ** 2 - radius_b**2
-    if length <= radius_a + radius_b or min(first, second) <= 0:
-        return None
-    return float(radius_a + radius_b + np.sqrt(min(first, second)))
-
-
-def cup_plate_caged_max(height: float, face_inradius: float, radius: float) -> float | None:
-    """Sufficient caging bound of a vertex–face pair: a hemispherical cup on the vertex, a plate on the face.
-
-    Derivation. Let the cup (inner radius ``ρ``) hold the vertex ``u`` in its
-    half-ball, and let the plate's surface be ``s`` from the cup's pole,
-    large enough to act as a plane for every point within ``ρ + h + r`` of
-    the axis. The object contains the segment from ``u`` to its foot ``p`` on
-    the face (length ``h``) and the disc ``D`` of radius ``r`` around ``p`` in
-    the face. To escape, ``u`` must cross the cup's mouth disc. At that moment:
-
-    - the direction ``d`` from ``u`` to ``p`` cannot point below the mouth plane,
-      since a straight segment from the mouth going down enters the
-      half-ball and, as ``h > 2ρ`` puts ``p`` outside it, must leave through
-      the cup's wall;
-    - ``D`` must lie on the near side of the plate: its highest point,
-      ``ρ + h d_z + r sqrt(1 - d_z²)``, is at most ``s``.
-
-    That expression is concave in ``d_z`` on ``[0, 1]``, so it is smallest at
-    an end: ``ρ + min(h, r)``. Hence no escape exists while ``s < ρ + min(h, r)``.
-
-    Returns
-    -------
-    caged_max : float or None
-        ``None`` when ``h <= 2ρ`` (the argument does not apply).
-    """
-    if height <= 2.0 * radius:
-        return None
-    return float(radius + min(height, face_inradius))
 
 
 class PairCageType:
@@ -180,6 +125,11 @@ class PairCageType:
                 bound = cup_plate_caged_max(pair.separation, inradius, rho)
                 if bound is not None:
                     analytic["analytic_caged_max"] = bound
+        if self.kind == "edge-edge" and all(e.kind == "half_cylinder" for e in effectors):
+            troughs = tuple(Trough(e.params["radius"], e.params["length"]) for e in effectors)
+            bound = _edge_edge_bound(obj.shape, vertices, pair, troughs, back_offs)
+            if bound is not None:
+                analytic["analytic_caged_max"] = bound
         log.info("%s: %s pair %d of %d, length %.6g, contact %.6g", path, self.kind, index, len(pairs), pair.separation, contact)
         return PairFamily(
             object=body,
@@ -205,6 +155,33 @@ def _face_inradius(vertices, pair) -> float:
     edges = np.roll(corners, -1, axis=0) - corners
     distances = [np.linalg.norm(np.cross(e, foot - c)) / np.linalg.norm(e) for c, e in zip(corners, edges)]
     return float(min(distances))
+
+
+def _edge_edge_bound(shape, vertices, pair, troughs, back_offs) -> float | None:
+    """``trough_pair_caged_max`` for a pair, once both edges are known to be segments of the object."""
+    import trimesh
+
+    from ..geometry.hull import hull_topology
+
+    topo = hull_topology(vertices)
+    mesh = shape.to_trimesh()
+    scale = shape.bounding_center_radius()[1]
+    spans, directions = [], []
+    for label in pair.labels:
+        ends = topo.vertices[list(label.element)]
+        direction = label.frame[:3, 0]
+        along = (ends - label.point) @ direction
+        samples = ends[0] + np.linspace(0.0, 1.0, 17)[:, None] * (ends[1] - ends[0])
+        _, distance, _ = trimesh.proximity.closest_point(mesh, samples)
+        if np.max(distance) > 1e-6 * scale:
+            # a hull edge that bridges a concavity is not part of the object
+            log.info("edge-edge bound: hull edge %s is not on the object's surface", label.element)
+            return None
+        spans.append(EdgeSpan(back=float(max(0.0, -along.min())), ahead=float(max(0.0, along.max()))))
+        directions.append(direction)
+    cos_angle = float(np.clip(directions[0] @ directions[1], -1.0, 1.0))
+    heights = (max(0.0, back_offs[0]), max(0.0, back_offs[1]))
+    return trough_pair_caged_max(pair.separation, cos_angle, tuple(spans), troughs, heights)
 
 
 def _touching_offset(obj_body, frame, shape, offset) -> float:
