@@ -270,7 +270,6 @@ def lift_and_slide(family, separation, trough_radius):
     scene = family.scene(separation)
     start = scene.object.pose[:3, 3]
     up, along = family.contact_frames[0][:3, 2], family.contact_frames[1][:3, 0]
-    back_off = 0.5 * (separation - family.contact_separation)
     lift = 0.5 * trough_radius  # midway between the rim (R - back_off) and B's bottom (back_off)
     quat = matrix_to_quat(scene.object.pose[:3, :3])
     points = [start, start + lift * up, start + lift * up + 0.4 * along]
