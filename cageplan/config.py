@@ -45,6 +45,9 @@ class PlannerSettings:
     resolution : float or None
         Largest displacement of any object point between two validity
         checks, in config units; ``None`` picks a fraction of the thinnest feature.
+    probes : bool
+        Try the straight-line escape probes (:mod:`cageplan.probes`) before
+        planning, in the first trial of each separation.
     """
 
     names: tuple = DEFAULT_PORTFOLIO
@@ -52,6 +55,7 @@ class PlannerSettings:
     trials: int = 3
     seed: int = 1
     resolution: float | None = None
+    probes: bool = True
 
 
 @dataclass(frozen=True)
@@ -380,7 +384,7 @@ def parse_body(problems: Problems, path: str, raw, index: int, *, moving: bool) 
 def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> PlannerSettings:
     if raw is None:
         return base
-    raw = problems.mapping(path, raw, ("name", "time_limit", "trials", "seed", "resolution"))
+    raw = problems.mapping(path, raw, ("name", "time_limit", "trials", "seed", "resolution", "probes"))
     if raw is None:
         return base
     names = base.names
@@ -407,7 +411,15 @@ def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> 
     resolution = base.resolution
     if "resolution" in raw and raw["resolution"] is not None:
         resolution = problems.number(_join(path, "resolution"), raw["resolution"], positive=True)
-    return PlannerSettings(names=names, time_limit=time_limit, trials=trials, seed=seed, resolution=resolution)
+    probes = base.probes
+    if "probes" in raw:
+        if isinstance(raw["probes"], bool):
+            probes = raw["probes"]
+        else:
+            problems.add(_join(path, "probes"), f"must be true or false, got {_fmt(raw['probes'])}")
+    return PlannerSettings(
+        names=names, time_limit=time_limit, trials=trials, seed=seed, resolution=resolution, probes=probes
+    )
 
 
 def parse_tolerances(problems: Problems, path: str, raw, base: ToleranceSettings) -> ToleranceSettings:

@@ -12,6 +12,7 @@ import numpy as np
 from .certify import certify_path
 from .escape import EscapeProblem, PlanStatus, plan_escape
 from .geometry.transforms import matrix_to_quat
+from .probes import run_probes
 from .scene import Scene
 from .tolerances import DEFAULT_TOLERANCES, Tolerances
 from .world import CollisionWorld
@@ -44,6 +45,8 @@ class QuerySettings:
         Planning seconds in total, refinements included.
     seed : int
     resolution, contact, margin, clearance_floor : float or None
+    probes : bool
+        Try the straight-line escape probes before planning.
     """
 
     planner: str = "RRTConnect"
@@ -53,6 +56,14 @@ class QuerySettings:
     contact: float | None = None
     margin: float | None = None
     clearance_floor: float | None = None
+    probes: bool = False
+
+
+class Finder(enum.Enum):
+    """What found a certified escape."""
+
+    PLANNER = "planner"
+    PROBE = "probe"
 
 
 @dataclass(frozen=True)
@@ -64,8 +75,12 @@ class EscapeResult:
     verdict : Verdict
     time_s : float
         Wall time of the query (start check, planning and certification).
+    found_by : Finder or None
+        What found the certified escape (``None`` unless ``ESCAPED``).
     plan_time_s : float
         Time inside the planners; bounded by the time limit.
+    probe_time_s : float
+        Time spent on the escape probes (outside the planning budget).
     certify_time_s : float
         Time spent certifying paths (on top of the planning budget).
     states_checked : int
@@ -94,7 +109,9 @@ class EscapeResult:
     states_checked: int
     planner: str
     seed: int
+    found_by: Finder | None = None
     plan_time_s: float = 0.0
+    probe_time_s: float = 0.0
     certify_time_s: float = 0.0
     attempts: int = 0
     tunnels_caught: int = 0
@@ -213,6 +230,35 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
     checks, attempts, tunnels = 0, 0, 0
     plan_time = certify_time = 0.0
     start_state = np.concatenate([start.position, start.quat])
+    probe_time = 0.0
+    if settings.probes:
+        probe_began = time.perf_counter()
+        probe = run_probes(
+            world.is_free,
+            world.clearance,
+            start_state,
+            scene.probe_axes,
+            center,
+            goal_radius,
+            L,
+            resolution,
+            floor,
+            tolerances.max_certify_steps,
+        )
+        probe_time = time.perf_counter() - probe_began
+        if probe.escaped:
+            return EscapeResult(
+                Verdict.ESCAPED,
+                time.perf_counter() - began,
+                probe.checks,
+                found_by=Finder.PROBE,
+                probe_time_s=probe_time,
+                path=probe.path,
+                min_clearance=probe.min_clearance,
+                message=f"{probe.description}; certified in {probe.certify_steps} clearance steps",
+                **common,
+            )
+        checks += probe.checks
     while attempts <= MAX_REFINEMENTS:
         remaining = settings.time_limit - plan_time
         if remaining <= 0:
@@ -240,7 +286,9 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
                 Verdict.ESCAPED,
                 time.perf_counter() - began,
                 checks,
+                found_by=Finder.PLANNER,
                 plan_time_s=plan_time,
+                probe_time_s=probe_time,
                 certify_time_s=certify_time,
                 attempts=attempts,
                 tunnels_caught=tunnels,
@@ -265,6 +313,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         time.perf_counter() - began,
         checks,
         plan_time_s=plan_time,
+        probe_time_s=probe_time,
         certify_time_s=certify_time,
         attempts=attempts,
         tunnels_caught=tunnels,

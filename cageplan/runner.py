@@ -72,6 +72,8 @@ def jobs_for(cage, separation: float) -> list[QueryJob]:
             contact=cage.tolerances.contact,
             margin=cage.tolerances.margin,
             clearance_floor=cage.tolerances.clearance_floor,
+            # probes use no randomness: later trials would repeat the first one's
+            probes=cage.planner.probes and trial == 0,
         )
         jobs.append(QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings))
     return jobs
@@ -91,9 +93,11 @@ def execute(job: QueryJob) -> dict:
         "seed": job.seed,
         "planner": result.planner,
         "verdict": result.verdict.value,
+        "found_by": result.found_by.value if result.found_by is not None else "",
         "time_s": round(result.time_s, 6),
         "states_checked": result.states_checked,
         "plan_time_s": round(result.plan_time_s, 6),
+        "probe_time_s": round(result.probe_time_s, 6),
         "certify_time_s": round(result.certify_time_s, 6),
         "attempts": result.attempts,
         "tunnels_caught": result.tunnels_caught,

@@ -47,12 +47,16 @@ class Scene:
     effectors : tuple of Body
     environment : tuple of Body
     separation : float
+    probe_axes : tuple of (3,) float
+        The cage's own directions (a pair's normal, the effectors' axes) that
+        the escape probes try besides the world axes.
     """
 
     object: Body
     effectors: tuple
     environment: tuple = ()
     separation: float = 0.0
+    probe_axes: tuple = ()
 
     @property
     def obstacles(self) -> tuple:
@@ -123,10 +127,15 @@ class CageFamily:
     def effectors_at(self, separation: float) -> tuple:
         raise NotImplementedError
 
+    def probe_axes(self) -> tuple:
+        """Directions of the cage worth probing for straight escapes (none beyond the world axes by default)."""
+        return ()
+
     def scene(self, separation: float) -> Scene:
         return Scene(
             object=self.object,
             effectors=self.effectors_at(separation),
             environment=self.environment,
             separation=float(separation),
+            probe_axes=self.probe_axes(),
         )

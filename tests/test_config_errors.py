@@ -161,3 +161,8 @@ def test_object_penetrating_at_every_separation_is_a_config_error(write_config, 
         "cages[0] (pins): invalid_start at every separation (0, 0.01): object 'ball' penetrates 'pin1', 'pin2' at "
         "the start pose (deeper than the contact tolerance 2e-05)"
     ]
+
+
+def test_probes_must_be_a_boolean(write_config):
+    problems = problems_of(PINS.replace("trials: 1}", "trials: 1, probes: 'yes'}"), write_config)
+    assert problems == ["planner.probes: must be true or false, got 'yes'"]

@@ -56,6 +56,14 @@ class PairFamily(CageFamily):
             bodies.append(Body(name, shape, frame @ pose_matrix([0.0, 0.0, -back_off]) @ offset))
         return tuple(bodies)
 
+    def probe_axes(self) -> tuple:
+        # the pair's normal, each effector's axis, and the directions across them
+        normal = self.contact_frames[0][:3, 2]
+        axes = [normal]
+        for frame in self.contact_frames:
+            axes += [frame[:3, 0], frame[:3, 1]]
+        return tuple(np.array(a, dtype=np.float64) for a in axes)
+
 
 class PairCageType:
     """Config parsing and building of one pair cage type (a registry entry)."""

@@ -1,0 +1,55 @@
+"""Escape probes: straight lift-and-slide escapes, certified like planner paths."""
+
+import numpy as np
+import pytest
+
+from cageplan.geometry.transforms import matrix_to_quat
+from cageplan.probes import probe_directions, run_probes
+from cageplan.query import Finder, QuerySettings, Verdict, run_query
+from cageplan.scene import Scene
+from cageplan.world import CollisionWorld
+from scenes import SPHERE_PIN_THRESHOLD, sphere_four_pins
+
+DIAGONAL = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
+
+
+def test_directions_are_unit_both_signs_and_not_repeated():
+    directions = probe_directions([np.array([0.0, 0.0, 2.0]), np.array([1.0, 1.0, 0.0]), np.zeros(3)])
+    assert directions.shape == (8, 3)  # x, y, z and the diagonal; z given twice, the zero vector dropped
+    assert np.allclose(np.linalg.norm(directions, axis=1), 1.0)
+    assert np.allclose(directions[6], DIAGONAL) and np.allclose(directions[7], -DIAGONAL)
+
+
+def probe(scene, axes):
+    # run_query's default tolerances for a 20 mm sphere: contact 20 um, margin 10 um, floor 1 um
+    world = CollisionWorld(scene, contact=2e-5, margin=1e-5)
+    pose = scene.object.pose
+    start = np.concatenate([pose[:3, 3], matrix_to_quat(pose[:3, :3])])
+    center, radius = scene.effector_sphere()
+    return run_probes(world.is_free, world.clearance, start, axes, center, radius + 0.03, 0.02, 5e-4, 1e-6, 200_000)
+
+
+@pytest.mark.parametrize("offset, escapes", [(-0.001, False), (0.001, True)])
+def test_sphere_goes_straight_out_between_two_pins_iff_the_gap_exceeds_its_diameter(offset, escapes):
+    scene = sphere_four_pins(SPHERE_PIN_THRESHOLD + offset)
+    outcome = probe(scene, [DIAGONAL])
+    assert outcome.escaped is escapes
+    if escapes:
+        assert outcome.description.startswith("probe: straight out along (0.707, 0.707, 0)")
+        assert outcome.min_clearance > 0
+    # along the world axes alone, every straight way out runs into a pin or the palm
+    assert probe(scene, []).escaped is False
+
+
+def test_probe_escape_is_reported_as_found_by_the_probe_and_planning_is_skipped():
+    scene = sphere_four_pins(SPHERE_PIN_THRESHOLD + 0.002)
+    scene = Scene(scene.object, scene.effectors, scene.environment, scene.separation, probe_axes=(DIAGONAL,))
+    result = run_query(scene, QuerySettings(planner="RRT", time_limit=1.0, seed=2, probes=True))
+    assert result.verdict is Verdict.ESCAPED
+    assert result.found_by is Finder.PROBE
+    assert result.plan_time_s == 0.0 and result.attempts == 0
+    assert np.allclose(result.path[-1, :2] / np.linalg.norm(result.path[-1, :2]), DIAGONAL[:2])
+    below = sphere_four_pins(SPHERE_PIN_THRESHOLD - 0.0015)
+    below = Scene(below.object, below.effectors, below.environment, below.separation, probe_axes=(DIAGONAL,))
+    caged = run_query(below, QuerySettings(planner="RRT", time_limit=0.3, seed=2, probes=True))
+    assert caged.verdict is Verdict.NO_ESCAPE_FOUND and caged.found_by is None
