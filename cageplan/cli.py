@@ -28,6 +28,12 @@ def _parser() -> argparse.ArgumentParser:
     verify.add_argument("config", type=Path, help="YAML configuration")
     verify.add_argument("--out", type=Path, default=None, help="output folder (default: results/<config stem>/)")
     verify.add_argument("--workers", type=int, default=None, help="worker processes (default: up to 2)")
+    verify.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="run the queries on a dask.distributed cluster, e.g. tcp://10.0.0.5:8786 (the 'distributed' extra)",
+    )
     verify.add_argument("--resume", action="store_true", help="skip queries already in queries.jsonl")
     verify.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     verify.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
@@ -142,12 +148,19 @@ def verify(args) -> int:
         raise ConfigError(problems, source=str(args.config))
     if args.workers is not None and args.workers < 1:
         raise ConfigError([f"--workers: must be >= 1, got {args.workers}"], source="command line")
+    if args.workers is not None and args.scheduler:
+        raise ConfigError(
+            [f"--workers: not used with --scheduler (the cluster's workers run the queries), got {args.workers}"],
+            source="command line",
+        )
     out_dir = args.out or Path("results") / args.config.stem
     workers = args.workers or default_workers()
     started = time.time()
-    runner = Runner(config, out_dir, workers=workers, resume=args.resume, progress=sys.stderr)
+    runner = Runner(config, out_dir, workers=workers, resume=args.resume, progress=sys.stderr, scheduler=args.scheduler)
     summaries, rows = runner.run()
-    write_outputs(config, out_dir, summaries, rows, started=started, workers=workers, plots=not args.no_plots)
+    write_outputs(
+        config, out_dir, summaries, rows, started=started, workers=args.scheduler or workers, plots=not args.no_plots
+    )
     sys.stdout.write(_summary_text(summaries, out_dir, runner.reused))
     return EXIT_OK
 

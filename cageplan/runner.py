@@ -18,6 +18,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from .errors import CageplanError
 from .query import QuerySettings, Verdict, run_query
 from .search import make_search, separation_verdict, summarize
 
@@ -182,14 +183,18 @@ class Runner:
     resume : bool
         Reuse rows of ``queries.jsonl`` whose keys match.
     progress : text stream or None
+    scheduler : str or None
+        Address of a dask.distributed scheduler: the queries run on its
+        workers instead of a local pool (:class:`DaskPool`).
     """
 
-    def __init__(self, config, out_dir: Path, workers: int = 1, resume: bool = False, progress=None):
+    def __init__(self, config, out_dir: Path, workers: int = 1, resume: bool = False, progress=None, scheduler: str | None = None):
         self.config = config
         self.out_dir = Path(out_dir)
         self.workers = max(1, int(workers))
         self.resume = resume
         self.progress_stream = progress
+        self.scheduler = scheduler
 
     def run(self) -> tuple[list, list[dict]]:
         """Run the batch.
@@ -213,7 +218,8 @@ class Runner:
         collected: dict[str, list[dict]] = {name: [] for name in cages}
         progress = Progress(self.progress_stream, 0)
         self.reused = 0
-        with open(rows_path, "a") as sink, _Pool(self.workers) as pool:
+        pool_context = DaskPool(self.scheduler) if self.scheduler else _Pool(self.workers)
+        with open(rows_path, "a") as sink, pool_context as pool:
             while True:
                 jobs = [
                     job
@@ -255,6 +261,10 @@ class Runner:
         return summaries, rows
 
 
+#: Modules the fork server imports once, so that each forked query starts warm.
+PRELOAD = ["cageplan.runner", "cageplan.escape", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"]
+
+
 class _Pool:
     """A pool whose every task gets a fresh process forked from a clean server."""
 
@@ -270,7 +280,7 @@ class _Pool:
             return iter(())
         if self._pool is None:
             context = multiprocessing.get_context("forkserver")
-            context.set_forkserver_preload(["cageplan.runner", "cageplan.escape", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"])
+            context.set_forkserver_preload(PRELOAD)
             self._pool = context.Pool(self.workers, maxtasksperchild=1)
         return self._pool.imap_unordered(_execute_in_worker, jobs)
 
@@ -282,6 +292,60 @@ class _Pool:
                 self._pool.terminate()
             self._pool.join()
         return False
+
+
+class DaskPool:
+    """Queries on the workers of a dask.distributed cluster (the ``distributed`` extra).
+
+    Rows come back as they finish and are checkpointed here, as with the local
+    pool. Each query still runs in a fresh process, forked on the dask worker
+    from a clean fork server (:func:`execute_in_fresh_process`): OMPL's seed only
+    applies before its first RNG, so the rows equal those of a local run.
+    """
+
+    def __init__(self, address: str):
+        self.address = address
+        self._client = None
+
+    def __enter__(self):
+        try:
+            from distributed import Client
+        except ImportError:
+            raise CageplanError(
+                "--scheduler needs dask.distributed, which is not installed; install it with: pip install 'cageplan[distributed]'"
+            ) from None
+        try:
+            self._client = Client(self.address, timeout=30)
+        except (OSError, TimeoutError) as exc:
+            raise CageplanError(f"--scheduler: cannot reach the dask scheduler at {self.address!r}: {exc}") from None
+        return self
+
+    def map_unordered(self, jobs):
+        if not jobs:
+            return iter(())
+        from distributed import as_completed
+
+        futures = self._client.map(execute_in_fresh_process, jobs, pure=False)
+        return (future.result() for future in as_completed(futures))
+
+    def __exit__(self, *exc):
+        if self._client is not None:
+            self._client.close()
+        return False
+
+
+_FRESH_PROCESSES = None
+
+
+def execute_in_fresh_process(job: QueryJob) -> dict:
+    """Run one job in a new process forked from this process's fork server (for dask workers)."""
+    global _FRESH_PROCESSES
+    if _FRESH_PROCESSES is None:
+        context = multiprocessing.get_context("forkserver")
+        context.set_forkserver_preload(PRELOAD)
+        # as many processes as the dask worker runs tasks at once; each serves one query
+        _FRESH_PROCESSES = context.Pool(os.cpu_count() or 1, maxtasksperchild=1)
+    return _FRESH_PROCESSES.apply(_execute_in_worker, (job,))
 
 
 def default_workers() -> int:

@@ -4,6 +4,8 @@
 # swept at the paper's 1 cm resolution and bisected to 1 mm. Two extra cages use hemispherical
 # cups where an analytic bound exists (spindle tips; the squat pyramid's apex over its base) or is
 # asked for (cup on the cone's apex).
+# The tetrahedron's edge pair also sits in 300 mm half-cylinders, long enough for the edge-edge
+# analytic bound (its edges can reach the open ends of the 150 mm ones).
 # Pairs that do not exist on a hull (a box has no strict vertex-face or edge-edge pair: its
 # width pairs are face-face) are listed by `cageplan pairs`, not caged.
 units: m
@@ -14,6 +16,7 @@ definitions:   # free-form; holds YAML anchors
   - &trough ../effectors/half_cylinder.yaml
   - &cup ../effectors/hemispherical_cup.yaml
   - &large_plate ../effectors/plate_large.yaml
+  - &long_trough ../effectors/half_cylinder_long.yaml
 objects:
   tetrahedron: {mesh: ../objects/tetrahedron.stl}
   box: {mesh: ../objects/box.stl}
@@ -236,6 +239,18 @@ cages:
     type: vertex-face
     object: pyramid
     effectors: [*cup, *large_plate]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+    search: bisect
+    tolerance: 0.001
+  - name: tetrahedron-ee-long-1cm
+    type: edge-edge
+    object: tetrahedron
+    effectors: [*long_trough, *long_trough]
+    separation: {above_contact: [0, 0.07], step: 0.01}
+  - name: tetrahedron-ee-long-1mm
+    type: edge-edge
+    object: tetrahedron
+    effectors: [*long_trough, *long_trough]
     separation: {above_contact: [0, 0.07], step: 0.01}
     search: bisect
     tolerance: 0.001

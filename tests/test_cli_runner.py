@@ -86,7 +86,7 @@ def comparable(rows):
     """Everything but timings; a run's budget-limited counts too when no escape was found."""
     keep = []
     for row in rows:
-        item = {k: row[k] for k in ("cage", "separation", "trial", "seed", "planner", "verdict")}
+        item = {k: row[k] for k in ("cage", "separation", "trial", "seed", "planner", "verdict", "found_by")}
         if row["verdict"] == "escaped":
             item.update(states_checked=row["states_checked"], path_length=round(row["path_length"], 12))
         keep.append(item)
@@ -154,3 +154,29 @@ def test_config_error_exit_code_from_the_console(write_config, tmp_path):
     stdout, stderr = process.communicate(timeout=60)
     assert process.returncode == 2
     assert stderr == f"error: {path}: 1 configuration error\n  planner.trials: must be an integer, got 'two'\n"
+
+
+def test_a_dask_cluster_gives_the_same_rows_as_a_local_run(write_config, tmp_path):
+    from distributed import LocalCluster
+
+    config = load_config(torus_config(write_config, separation="{values: [0.012, 0.024]}"))
+    _, local = Runner(config, tmp_path / "local", workers=1).run()
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None) as cluster:
+        _, remote = Runner(config, tmp_path / "dask", scheduler=cluster.scheduler_address).run()
+    assert comparable(remote) == comparable(local)
+    assert len(read_rows(tmp_path / "dask" / "queries.jsonl")) == len(remote) == 4
+
+
+def test_scheduler_errors_say_what_to_do(write_config, tmp_path, capsys, monkeypatch):
+    path = torus_config(write_config)
+    assert main(["verify", str(path), "--scheduler", "tcp://127.0.0.1:9", "--workers", "2"]) == 2
+    assert capsys.readouterr().err == (
+        "error: command line: 1 configuration error\n"
+        "  --workers: not used with --scheduler (the cluster's workers run the queries), got 2\n"
+    )
+    monkeypatch.setitem(sys.modules, "distributed", None)  # as if the extra were not installed
+    assert main(["verify", str(path), "--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path / "out")]) == 1
+    assert capsys.readouterr().err.splitlines()[-1] == (
+        "error: --scheduler needs dask.distributed, which is not installed; "
+        "install it with: pip install 'cageplan[distributed]'"
+    )

@@ -1,0 +1,41 @@
+"""Escape probes against the planners on the tetrahedron's edge-edge cage (150 mm half-cylinders).
+
+Lifting edge 1 over its trough's rim and sliding out along edge 2 frees the
+object once ``s > contact + R`` (95.7 mm). At 100 mm that escape is a
+narrow passage: the lift must land in a window about 4 mm tall. The figures:
+
+- at 100 mm, how many of 3 seeds each planner escapes in 5 s, and whether the probes escape, with their time;
+- on the caged side (80 mm), what the probes cost, as a ratio to the 0.5 s planning budget of the example.
+"""
+
+from __future__ import annotations
+
+from _common import ROOT, report
+from cageplan.config import load_config
+from cageplan.escape import seed_process
+from cageplan.query import Finder, QuerySettings, Verdict, run_query
+
+
+def main() -> None:
+    seed_process(1)
+    config = load_config(ROOT / "examples" / "curved_effectors.yaml")
+    family = next(c for c in config.cages if c.name == "tetrahedron-ee-1cm").family
+    narrow = family.scene(0.100)
+    figures = {}
+    for planner in ("RRT", "KPIECE1", "RRTConnect"):
+        escaped = sum(
+            run_query(narrow, QuerySettings(planner=planner, time_limit=5.0, seed=seed)).verdict is Verdict.ESCAPED
+            for seed in range(1, 4)
+        )
+        figures[f"{planner}_escaped_in_5s"] = f"{escaped}/3"
+    probed = run_query(narrow, QuerySettings(planner="RRT", time_limit=5.0, seed=1, probes=True))
+    figures["probes_escaped"] = probed.found_by is Finder.PROBE
+    figures["probes_time_s"] = round(probed.probe_time_s, 4)
+    caged = run_query(family.scene(0.080), QuerySettings(planner="RRT", time_limit=0.5, seed=1, probes=True))
+    figures["caged_probe_time_s"] = round(caged.probe_time_s, 4)
+    figures["caged_probe_time_vs_budget"] = round(caged.probe_time_s / 0.5, 3)
+    report("probes_tetrahedron_edge_edge", figures)
+
+
+if __name__ == "__main__":
+    main()
