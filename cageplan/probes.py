@@ -50,7 +50,7 @@ class ProbeSettings:
         Validity checks plus certification steps over all probes of one query.
     """
 
-    lifts: int = 6
+    lifts: int = 10
     max_lift: float = 1.5
     max_work: int = 40_000
 
@@ -154,12 +154,21 @@ def run_probes(
     directions = probe_directions(axes)
     budget = settings.max_work
 
-    def free_stretch(origin, direction, longest) -> tuple[float, int]:
-        """How far ``origin`` moves along ``direction`` before the first invalid check."""
+    def free_stretch(origin, direction, longest, refine=False) -> tuple[float, int]:
+        """How far ``origin`` moves along ``direction`` before the first invalid check, and the checks spent.
+
+        With ``refine``, the blocked step is bisected down to 1/64 of the
+        resolution: a lift must be able to land in a window narrower than a step.
+        """
         count = int(np.ceil(longest / resolution))
         for k in range(1, count + 1):
             if not is_free(origin + k * resolution * direction, quat):
-                return (k - 1) * resolution, k
+                low, high, used = (k - 1) * resolution, k * resolution, k
+                while refine and high - low > resolution / 64:
+                    middle = 0.5 * (low + high)
+                    used += 1
+                    low, high = (middle, high) if is_free(origin + middle * direction, quat) else (low, middle)
+                return low, used
         return longest, count
 
     def certified(points) -> tuple[bool, np.ndarray, float]:
@@ -178,7 +187,7 @@ def run_probes(
         if checks + steps >= budget:
             break
         out = _distance_to_sphere(position, direction, goal_center, goal_radius)
-        reach, used = free_stretch(position, direction, out)
+        reach, used = free_stretch(position, direction, out, refine=True)
         checks += used
         reaches.append(reach)
         if reach >= out:

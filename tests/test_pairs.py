@@ -18,7 +18,7 @@ from cageplan.cli import main
 from cageplan.config import load_config
 from cageplan.geometry.hull import element_pairs
 from cageplan.geometry.transforms import matrix_to_quat
-from cageplan.query import QuerySettings, Verdict, run_query
+from cageplan.query import Finder, QuerySettings, Verdict, run_query
 from cageplan.scene import Scene
 from cageplan.world import CollisionWorld
 from conftest import REPO
@@ -290,3 +290,9 @@ def test_no_escape_below_the_edge_edge_bound_and_a_lift_escape_above_contact_plu
         world = CollisionWorld(scene, contact=1e-6)
         certificate = certify_path(path, world.clearance, scene.object.shape.bounding_center_radius()[1], 1e-7)
         assert certificate.certified is certified, (separation, certificate.reason)
+    # the probes find that escape by themselves, although the window for the lift is a third of a planning step
+    lifted = run_query(
+        family.scene(family.contact_separation + TROUGH_RADIUS + 0.002),
+        QuerySettings(planner="RRT", time_limit=0.2, seed=7, probes=True),
+    )
+    assert lifted.verdict is Verdict.ESCAPED and lifted.found_by is Finder.PROBE, lifted.message

@@ -12,6 +12,7 @@ raw:
   - ../effectors/half_cylinder.yaml
   - ../effectors/hemispherical_cup.yaml
   - ../effectors/plate_large.yaml
+  - ../effectors/half_cylinder_long.yaml
   objects:
     tetrahedron:
       mesh: ../objects/tetrahedron.stl
@@ -460,6 +461,30 @@ raw:
       step: 0.01
     search: bisect
     tolerance: 0.001
+  - name: tetrahedron-ee-long-1cm
+    type: edge-edge
+    object: tetrahedron
+    effectors:
+    - ../effectors/half_cylinder_long.yaml
+    - ../effectors/half_cylinder_long.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+  - name: tetrahedron-ee-long-1mm
+    type: edge-edge
+    object: tetrahedron
+    effectors:
+    - ../effectors/half_cylinder_long.yaml
+    - ../effectors/half_cylinder_long.yaml
+    separation:
+      above_contact:
+      - 0
+      - 0.07
+      step: 0.01
+    search: bisect
+    tolerance: 0.001
 cages:
 - name: tetrahedron-vv-1cm
   type: vertex-vertex
@@ -489,7 +514,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: dddfccbac022db37
+  config_hash: 1ab640ef1a33da00
 - name: tetrahedron-vv-1mm
   type: vertex-vertex
   object: tetrahedron
@@ -518,7 +543,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 7ff9bdb220041a47
+  config_hash: f24169a1b411c734
 - name: tetrahedron-vf-1cm
   type: vertex-face
   object: tetrahedron
@@ -547,7 +572,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: ce991c23c5a2816b
+  config_hash: 889a6110b22dd336
 - name: tetrahedron-vf-1mm
   type: vertex-face
   object: tetrahedron
@@ -576,7 +601,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0276675deccb095e
+  config_hash: 1e55e58c80bfe598
 - name: tetrahedron-ee-1cm
   type: edge-edge
   object: tetrahedron
@@ -605,7 +630,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 232ea6c0de710680
+  config_hash: 137c263b93faf4f4
 - name: tetrahedron-ee-1mm
   type: edge-edge
   object: tetrahedron
@@ -634,7 +659,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 032f7188badbda62
+  config_hash: 3642ebb704b4103b
 - name: box-vv-1cm
   type: vertex-vertex
   object: box
@@ -663,7 +688,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: dceb8b7d1e2be895
+  config_hash: 74f024f2300ef7e9
 - name: box-vv-1mm
   type: vertex-vertex
   object: box
@@ -692,7 +717,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 26b3737730cf24b1
+  config_hash: 93f58c85c3721b65
 - name: cone-vv-1cm
   type: vertex-vertex
   object: cone
@@ -721,7 +746,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f4e75c17f75b5ad5
+  config_hash: ab1cf599422c445b
 - name: cone-vv-1mm
   type: vertex-vertex
   object: cone
@@ -750,7 +775,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 7865614d866b8d32
+  config_hash: 336914c6c3544e83
 - name: cone-vf-1cm
   type: vertex-face
   object: cone
@@ -779,7 +804,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 9aa2f34615a7f6ac
+  config_hash: c94912e4e34448ff
 - name: cone-vf-1mm
   type: vertex-face
   object: cone
@@ -808,7 +833,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1eae73b96ebedcaf
+  config_hash: 48b7aa512838ae34
 - name: cone_like-vv-1cm
   type: vertex-vertex
   object: cone_like
@@ -837,7 +862,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b91494265a4974a5
+  config_hash: 14b4605d12a67e31
 - name: cone_like-vv-1mm
   type: vertex-vertex
   object: cone_like
@@ -866,7 +891,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 348e520ff5c3b204
+  config_hash: de8cfe6686b0bcd8
 - name: cone_like-vf-1cm
   type: vertex-face
   object: cone_like
@@ -895,7 +920,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 77c21b8ade798384
+  config_hash: b2e20cd22f1bb5e2
 - name: cone_like-vf-1mm
   type: vertex-face
   object: cone_like
@@ -924,7 +949,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0481d0a1d0ace955
+  config_hash: d0acddc6e836d8e9
 - name: cone_like-ee-1cm
   type: edge-edge
   object: cone_like
@@ -953,7 +978,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: ff07cbfeca25a7f9
+  config_hash: 6aebe5588b485230
 - name: cone_like-ee-1mm
   type: edge-edge
   object: cone_like
@@ -982,7 +1007,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1edcc9984856c5b7
+  config_hash: 366d96aff415779b
 - name: spindle-vv-1cm
   type: vertex-vertex
   object: spindle
@@ -1011,7 +1036,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: eb72b0d6dfc2216b
+  config_hash: 8b6b823cbd130d0b
 - name: spindle-vv-1mm
   type: vertex-vertex
   object: spindle
@@ -1040,7 +1065,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: fe37d8438d0290bd
+  config_hash: 21c3745013c30801
 - name: rock-vv-1cm
   type: vertex-vertex
   object: rock
@@ -1069,7 +1094,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 106a107896c8832a
+  config_hash: 9cd7c6c8be81f6d0
 - name: rock-vv-1mm
   type: vertex-vertex
   object: rock
@@ -1098,7 +1123,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2e8ae3bdf560389f
+  config_hash: 4c4859575af4f7f5
 - name: rock-vf-1cm
   type: vertex-face
   object: rock
@@ -1127,7 +1152,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: aad541ddd6642edb
+  config_hash: dbfd305cf3263acf
 - name: rock-vf-1mm
   type: vertex-face
   object: rock
@@ -1156,7 +1181,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1fd4d091bc43ae18
+  config_hash: 35f6d0cbe7431b87
 - name: rock-ee-1cm
   type: edge-edge
   object: rock
@@ -1185,7 +1210,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6dce40e2625d0624
+  config_hash: 6c92ced3fa914593
 - name: rock-ee-1mm
   type: edge-edge
   object: rock
@@ -1214,7 +1239,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3fcc6dd7a6632a72
+  config_hash: d0de7d130d3d2b2f
 - name: pyramid-vv-1cm
   type: vertex-vertex
   object: pyramid
@@ -1243,7 +1268,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 7b78c96819e2e98f
+  config_hash: 8016261c65cd8f56
 - name: pyramid-vv-1mm
   type: vertex-vertex
   object: pyramid
@@ -1272,7 +1297,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d267626be7d811f5
+  config_hash: fc653b9704f2aaf3
 - name: pyramid-vf-1cm
   type: vertex-face
   object: pyramid
@@ -1301,7 +1326,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3033ecf9cf276359
+  config_hash: d072f66b3c7fa9ea
 - name: pyramid-vf-1mm
   type: vertex-face
   object: pyramid
@@ -1330,7 +1355,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 76f79b2c539d805e
+  config_hash: 3e8a14141386d2cd
 - name: spindle-vv-cups-1cm
   type: vertex-vertex
   object: spindle
@@ -1359,7 +1384,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2fa45a9fd856f7bf
+  config_hash: 508120d6f572470a
 - name: cone-vf-cup-1cm
   type: vertex-face
   object: cone
@@ -1388,7 +1413,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8ede77973aa49fa5
+  config_hash: ea20845c952ced46
 - name: spindle-vv-cups-1mm
   type: vertex-vertex
   object: spindle
@@ -1417,7 +1442,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6d2c60c392141681
+  config_hash: 5f944a3597c69ba8
 - name: cone-vf-cup-1mm
   type: vertex-face
   object: cone
@@ -1446,7 +1471,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b1ba125b0395c45d
+  config_hash: cda57f77ab1bc682
 - name: pyramid-vf-cup-1cm
   type: vertex-face
   object: pyramid
@@ -1475,7 +1500,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 645421dd936b6367
+  config_hash: e7df492b80ab82c3
 - name: pyramid-vf-cup-1mm
   type: vertex-face
   object: pyramid
@@ -1504,4 +1529,62 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 235b2fed89195794
+  config_hash: 227ebcf753a26443
+- name: tetrahedron-ee-long-1cm
+  type: edge-edge
+  object: tetrahedron
+  search: sweep
+  separations:
+  - 0.070738719211
+  - 0.080738719211
+  - 0.090738719211
+  - 0.100738719211
+  - 0.110738719211
+  - 0.120738719211
+  - 0.130738719211
+  - 0.140738719211
+  tolerance: 0.00109375
+  contact_separation: 0.07073871921140498
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 11b5d0ce24f066c0
+- name: tetrahedron-ee-long-1mm
+  type: edge-edge
+  object: tetrahedron
+  search: bisect
+  separations:
+  - 0.070738719211
+  - 0.080738719211
+  - 0.090738719211
+  - 0.100738719211
+  - 0.110738719211
+  - 0.120738719211
+  - 0.130738719211
+  - 0.140738719211
+  tolerance: 0.001
+  contact_separation: 0.07073871921140498
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 0.5
+    trials: 3
+    seed: 1
+    resolution: null
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: c287aca898d1c29f

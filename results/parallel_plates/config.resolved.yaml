@@ -79,4 +79,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d10839cac70c425f
+  config_hash: 317aa7933daeb928

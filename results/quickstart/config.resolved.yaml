@@ -140,4 +140,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 595c31385fb6d3ef
+  config_hash: 71a6e2901b69715f

@@ -159,7 +159,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b8dfb7c90881f9ae
+  config_hash: ab372bff083d948a
 - name: ring-under-fingertip-bisect
   type: custom
   object: ring
@@ -188,4 +188,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0fab0ebbf1178236
+  config_hash: b9455304a42f4103
