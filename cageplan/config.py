@@ -99,12 +99,15 @@ class BodySpec:
         Pose at separation 0.
     direction : (3,) float or None
         Effectors move by ``s * direction``; ``None`` for static bodies.
+    soft_layer : float
+        Thickness of a soft layer around the (rigid) shape; 0 for a rigid body.
     """
 
     name: str
     shape: Shape
     pose: np.ndarray
     direction: np.ndarray | None = None
+    soft_layer: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -367,7 +370,7 @@ def parse_primitive(problems: Problems, path: str, raw) -> Shape | None:
 
 
 def parse_body(problems: Problems, path: str, raw, index: int, *, moving: bool) -> BodySpec | None:
-    extra = ("name", "pose") + (("direction",) if moving else ())
+    extra = ("name", "pose") + (("direction", "soft_layer") if moving else ())
     shape, _, _ = parse_shape(problems, path, raw, allowed_extra=extra)
     if not isinstance(raw, dict):
         return None
@@ -376,9 +379,12 @@ def parse_body(problems: Problems, path: str, raw, index: int, *, moving: bool) 
     if moving:
         direction = problems.vector(_join(path, "direction"), raw.get("direction", [0, 0, 0]), 3)
     name = raw.get("name", f"{'effector' if moving else 'environment'}{index}")
-    if shape is None or (moving and direction is None):
+    soft_layer = 0.0
+    if moving and raw.get("soft_layer") is not None:
+        soft_layer = problems.number(_join(path, "soft_layer"), raw["soft_layer"], nonnegative=True)
+    if shape is None or (moving and direction is None) or soft_layer is None:
         return None
-    return BodySpec(name=str(name), shape=shape, pose=pose, direction=direction)
+    return BodySpec(name=str(name), shape=shape, pose=pose, direction=direction, soft_layer=float(soft_layer))
 
 
 def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> PlannerSettings:

@@ -23,12 +23,19 @@ class Body:
     ----------
     name : str
     shape : Shape
+        The rigid part.
     pose : (4, 4) float
+    soft_layer : float
+        Thickness of a soft layer around the rigid part (caging-based
+        grasping, :mod:`cageplan.soft`). Collision checks and escape queries
+        see only the rigid part: a soft layer gives way, so a cage must not
+        rely on it.
     """
 
     name: str
     shape: Shape
     pose: np.ndarray
+    soft_layer: float = 0.0
 
     def bounding_sphere(self) -> tuple[np.ndarray, float]:
         """World centre and radius of a sphere containing the body."""
@@ -117,12 +124,16 @@ class CageFamily:
         Separation at which the effectors touch the object, where known.
     analytic : dict
         Analytic reference values (e.g. ``analytic_caged_max``) for reports.
+    soft_contact_max : float or None
+        With soft-layered effectors: the largest separation at which every
+        soft layer still presses on the object at its start pose.
     """
 
     object: Body
     environment: tuple
     contact_separation: float | None = None
     analytic: dict = field(default_factory=dict)
+    soft_contact_max: float | None = None
 
     def effectors_at(self, separation: float) -> tuple:
         raise NotImplementedError

@@ -103,6 +103,12 @@ class CageSummary:
     monotone : bool
         False when some separation above an escaped one found no escape.
     verdicts : dict float -> Verdict
+    soft_contact_max : float or None
+        With soft-layered effectors: the largest separation at which every
+        soft layer presses on the object (exact geometry, :mod:`cageplan.soft`).
+    grasp_max : float or None
+        ``min(caged_max, soft_contact_max)``: up to it, the rigid parts cage
+        the object (within the budget) and the soft parts hold it.
     """
 
     cage: str
@@ -124,6 +130,8 @@ class CageSummary:
     contact_tolerance: float
     resolution: float
     analytic: dict
+    soft_contact_max: float | None = None
+    grasp_max: float | None = None
 
     def row(self) -> dict:
         """Flat row for ``summary.csv`` (DESIGN §8 columns first)."""
@@ -146,6 +154,8 @@ class CageSummary:
             "margin": self.margin,
             "contact_tolerance": self.contact_tolerance,
             "resolution": self.resolution,
+            "soft_contact_max": self.soft_contact_max,
+            "grasp_max": self.grasp_max,
         }
         row.update(self.analytic)
         return row
@@ -177,6 +187,10 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     margins = [float(r["margin"]) for r in rows if r.get("margin") is not None]
     contacts = [float(r["contact_tolerance"]) for r in rows if r.get("contact_tolerance") is not None]
     resolutions = [float(r["resolution"]) for r in rows if r.get("resolution") is not None]
+    soft = cage.family.soft_contact_max
+    grasp_max = None
+    if soft is not None and caged_max is not None:
+        grasp_max = min(caged_max, soft)
     return CageSummary(
         cage=cage.name,
         object=cage.object,
@@ -197,4 +211,6 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         contact_tolerance=max(contacts) if contacts else 0.0,
         resolution=min(resolutions) if resolutions else float("nan"),
         analytic=dict(cage.family.analytic),
+        soft_contact_max=soft,
+        grasp_max=grasp_max,
     )

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+
+import numpy as np
 
 from ..scene import Body, CageFamily, centred_object
 
@@ -21,8 +23,19 @@ class CustomFamily(CageFamily):
         for spec in self.bodies:
             pose = spec.pose.copy()
             pose[:3, 3] += separation * spec.direction
-            effectors.append(Body(name=spec.name, shape=spec.shape, pose=pose))
+            effectors.append(Body(name=spec.name, shape=spec.shape, pose=pose, soft_layer=spec.soft_layer))
         return tuple(effectors)
+
+    def probe_axes(self) -> tuple:
+        # each effector's direction, and the bisector of every two: the way out between them
+        directions = [d / np.linalg.norm(d) for d in (spec.direction for spec in self.bodies) if np.linalg.norm(d) > 0]
+        axes = list(directions)
+        for i, first in enumerate(directions):
+            for second in directions[i + 1 :]:
+                middle = first + second
+                if np.linalg.norm(middle) > 1e-9:
+                    axes.append(middle / np.linalg.norm(middle))
+        return tuple(axes)
 
 
 def build(problems, path, raw, obj, object_pose, environment):
@@ -47,10 +60,15 @@ def build(problems, path, raw, obj, object_pose, environment):
                 analytic[str(name)] = number
     if obj is None or any(b is None for b in bodies):
         return None
-    return CustomFamily(
+    family = CustomFamily(
         object=centred_object(obj.name, obj.shape, object_pose),
         environment=tuple(Body(b.name, b.shape, b.pose) for b in environment),
         contact_separation=contact,
         analytic=analytic,
         bodies=tuple(bodies),
     )
+    if any(b.soft_layer > 0 for b in bodies):
+        from ..soft import soft_contact_max
+
+        family = replace(family, soft_contact_max=soft_contact_max(family, start=contact or 0.0))
+    return family

@@ -36,6 +36,10 @@ def plot_cage(summary, rows: list[dict], path: Path) -> Path:
         axes.axvline(summary.caged_max, color="tab:blue", ls="--", lw=1, label=f"caged_max {summary.caged_max:.4g}")
     if summary.escape_min is not None:
         axes.axvline(summary.escape_min, color="tab:red", ls="--", lw=1, label=f"escape_min {summary.escape_min:.4g}")
+    if summary.soft_contact_max is not None:
+        axes.axvline(
+            summary.soft_contact_max, color="tab:green", ls="-.", lw=1, label=f"soft_contact_max {summary.soft_contact_max:.4g}"
+        )
     for name, value in summary.analytic.items():
         if isinstance(value, (int, float)) and value == value:
             axes.axvline(value, color="k", ls=":", lw=1, label=f"{name} {value:.4g}")

@@ -108,6 +108,12 @@ def markdown(summaries, provenance: dict, plots: dict) -> str:
         if s.analytic:
             lines.append("")
             lines.append("Analytic reference: " + ", ".join(f"`{k}` = {_md(v)}" for k, v in s.analytic.items()))
+        if s.soft_contact_max is not None:
+            lines.append("")
+            lines.append(
+                f"Caging-based grasp: the rigid parts cage the object (evidence up to `caged_max`), and every soft layer "
+                f"presses on it up to `soft_contact_max` = {_md(s.soft_contact_max)}, so `grasp_max` = {_md(s.grasp_max)}."
+            )
         lines += ["", "| separation | verdict |", "|---|---|"]
         lines += [f"| {sep:.6g} | {verdict.value} |" for sep, verdict in s.verdicts.items()]
         for plot in plots.get(s.cage, []):
