@@ -15,33 +15,17 @@ Each planner gets 3 trials of 5 s. Reports successes and median time.
 
 from __future__ import annotations
 
-import numpy as np
-
 from _common import median, report, scenes
 from cageplan.escape import seed_process
-from cageplan.geometry.shapes import Shape
-from cageplan.geometry.transforms import pose_matrix
 from cageplan.query import QuerySettings, Verdict, run_query
-from cageplan.scene import Body, Scene
+from cageplan.scene import Scene
 
-EDGE, PIN, SPARE, PALM_GAP = 0.03, 0.005, 0.0024, 0.01
-
-
-def cube45() -> Scene:
-    cube = Body("cube", Shape.primitive("box", extents=[EDGE] * 3), pose_matrix([0, 0, EDGE / 2]))
-    a = (EDGE + SPARE + 2 * PIN) / np.sqrt(2)  # neighbouring pins' surfaces EDGE + SPARE apart
-    pins = tuple(
-        Body(f"pin{i}", Shape.primitive("cylinder", radius=PIN, height=0.04),
-             pose_matrix([a * np.cos(i * np.pi / 2), a * np.sin(i * np.pi / 2), 0.02]))
-        for i in range(4)
-    )
-    palm = Body("palm", Shape.primitive("box", extents=[0.2, 0.2, 0.01]), pose_matrix([0, 0, EDGE + PALM_GAP + 0.005]))
-    return Scene(cube, pins + (palm,), (scenes.TABLE,), a)
+SPARE = 0.0024
 
 
 def main() -> None:
     seed_process(1)
-    cube = cube45()
+    cube = scenes.cube_among_pins(SPARE)
     cases = {
         "cube45": cube,
         "slab": Scene(cube.object, cube.effectors[4:], cube.environment, 0.0),

@@ -5,12 +5,14 @@ object once ``s > contact + R`` (95.7 mm). At 100 mm that escape is a
 narrow passage: the lift must land in a window about 4 mm tall. The figures:
 
 - at 100 mm, how many of 3 seeds each planner escapes in 5 s, and whether the probes escape, with their time;
-- on the caged side (80 mm), what the probes cost, as a ratio to the 0.5 s planning budget of the example.
+- on the caged side (80 mm), what the probes cost, as a ratio to the 0.5 s planning budget of the example;
+- the cube that must turn 45 degrees between pins (``bench/planner_portfolio.py``'s cube45, which no
+  planner solved in 3 x 5 s): whether the turn probes escape, and their time.
 """
 
 from __future__ import annotations
 
-from _common import ROOT, report
+from _common import ROOT, report, scenes
 from cageplan.config import load_config
 from cageplan.escape import seed_process
 from cageplan.query import Finder, QuerySettings, Verdict, run_query
@@ -34,7 +36,10 @@ def main() -> None:
     caged = run_query(family.scene(0.080), QuerySettings(planner="RRT", time_limit=0.5, seed=1, probes=True))
     figures["caged_probe_time_s"] = round(caged.probe_time_s, 4)
     figures["caged_probe_time_vs_budget"] = round(caged.probe_time_s / 0.5, 3)
-    report("probes_tetrahedron_edge_edge", figures)
+    cube = run_query(scenes.cube_among_pins(0.0024), QuerySettings(planner="RRT", time_limit=0.5, seed=1, probes=True))
+    figures["cube45_probes_escaped"] = cube.found_by is Finder.PROBE
+    figures["cube45_probe_time_s"] = round(cube.probe_time_s, 4)
+    report("probes", figures)
 
 
 if __name__ == "__main__":

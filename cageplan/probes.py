@@ -2,16 +2,19 @@
 
 Some escapes are a narrow passage for a sampler but simple to describe: lift
 an edge just over its trough's rim and slide it out along the other trough
-(an edge–edge cage a few millimetres above its threshold), or push the
-object straight out between two pins. A probe is a path of at most three
-states with the start orientation:
+(an edge–edge cage a few millimetres above its threshold), push the object
+straight out between two pins, or turn a square block 45° so that its face
+fits a gap its diagonal does not. A probe is a path of at most three states,
+tried in this order:
 
-    start → start + t·d1 → start + t·d1 + D·d2
+    start → start + D·d                           (straight out)
+    start → start + t·d1 → start + t·d1 + D·d2    (lift, then slide out)
+    start → start turned by θ about a → + D·d     (turn in place, then slide out)
 
-``d1`` and ``d2`` are drawn from the world axes and the cage's own axes
-(``Scene.probe_axes``: the pair's normal, the effectors' axes). The lifts
-``t`` are spread over the free stretch along ``d1``, and ``D`` reaches the
-goal sphere. A probe that passes the discrete check at the planning
+The directions and turn axes are the world axes and the cage's own
+(``Scene.probe_axes``: the pair's normal, the effectors' axes, the ways out
+between effectors). The lifts ``t`` are spread over the free stretch along
+``d1``, the turns ``θ`` are ``TURN_ANGLES``, and ``D`` reaches the goal sphere. A probe that passes the discrete check at the planning
 resolution is certified exactly like a planner path, so an escape found by
 a probe is as trustworthy as any other. Probes use no randomness, and their
 work is capped by a number of validity checks, not by time. The same scene
@@ -26,7 +29,8 @@ from typing import Callable
 
 import numpy as np
 
-from .certify import certify_path
+from .certify import certify_path, interpolate
+from .geometry.transforms import axis_angle_matrix, matrix_to_quat, quat_to_matrix
 
 log = logging.getLogger(__name__)
 
@@ -34,6 +38,8 @@ log = logging.getLogger(__name__)
 SAME_DIRECTION = 0.999
 #: A slide must leave the lift direction by at least this angle (|cos| below).
 SLIDE_SPREAD = 0.9
+#: Turns (degrees) tried in place about each axis before a straight slide out.
+TURN_ANGLES = (45.0, -45.0, 90.0, -90.0, 30.0, -30.0, 60.0, -60.0, 15.0, -15.0)
 
 
 @dataclass(frozen=True)
@@ -154,7 +160,7 @@ def run_probes(
     directions = probe_directions(axes)
     budget = settings.max_work
 
-    def free_stretch(origin, direction, longest, refine=False) -> tuple[float, int]:
+    def free_stretch(origin, direction, longest, refine=False, turn=quat) -> tuple[float, int]:
         """How far ``origin`` moves along ``direction`` before the first invalid check, and the checks spent.
 
         With ``refine``, the blocked step is bisected down to 1/64 of the
@@ -162,18 +168,19 @@ def run_probes(
         """
         count = int(np.ceil(longest / resolution))
         for k in range(1, count + 1):
-            if not is_free(origin + k * resolution * direction, quat):
+            if not is_free(origin + k * resolution * direction, turn):
                 low, high, used = (k - 1) * resolution, k * resolution, k
                 while refine and high - low > resolution / 64:
                     middle = 0.5 * (low + high)
                     used += 1
-                    low, high = (middle, high) if is_free(origin + middle * direction, quat) else (low, middle)
+                    low, high = (middle, high) if is_free(origin + middle * direction, turn) else (low, middle)
                 return low, used
         return longest, count
 
-    def certified(points) -> tuple[bool, np.ndarray, float]:
+    def certified(points, quats=None) -> tuple[bool, np.ndarray, float]:
         nonlocal steps
-        path = np.array([np.concatenate([p, quat]) for p in points])
+        quats = quats or [quat] * len(points)
+        path = np.array([np.concatenate([p, q]) for p, q in zip(points, quats)])
         allowed = max(1, min(max_certify_steps, budget - checks - steps))
         certificate = certify_path(path, clearance, length_scale, floor, allowed)
         steps += certificate.steps
@@ -211,6 +218,35 @@ def run_probes(
                 ok, path, lowest = certified([position, corner, corner + distance * slide_direction])
                 if ok:
                     words = f"probe: {lift:.4g} along {_fmt(lift_direction)}, then out along {_fmt(slide_direction)}"
+                    return ProbeOutcome(True, checks, steps, path, lowest, words)
+    axes_once = directions[::2]  # one sign per axis: the angles carry both senses
+    start_rotation = quat_to_matrix(quat)
+    for axis in axes_once:
+        for degrees in TURN_ANGLES:
+            if checks + steps >= budget:
+                break
+            turned = matrix_to_quat(axis_angle_matrix(axis, np.radians(degrees)) @ start_rotation)
+            turns = int(np.ceil(np.radians(abs(degrees)) * length_scale / resolution))
+            blocked = False
+            for k in range(1, turns + 1):
+                checks += 1
+                if not is_free(position, interpolate(start, np.concatenate([position, turned]), k / turns)[3:]):
+                    blocked = True
+                    break
+            if blocked:
+                continue
+            for slide_direction in directions:
+                if checks + steps >= budget:
+                    break
+                distance = _distance_to_sphere(position, slide_direction, goal_center, goal_radius)
+                stretch, used = free_stretch(position, slide_direction, distance, turn=turned)
+                checks += used
+                if stretch < distance:
+                    continue
+                out = position + distance * slide_direction
+                ok, path, lowest = certified([position, position, out], [quat, turned, turned])
+                if ok:
+                    words = f"probe: turn {degrees:g} deg about {_fmt(axis)}, then out along {_fmt(slide_direction)}"
                     return ProbeOutcome(True, checks, steps, path, lowest, words)
     return ProbeOutcome(False, checks, steps)
 

@@ -77,3 +77,32 @@ def closed_box(wall: float = 0.001, inner: float = 0.06) -> Scene:
             position[axis] = sign * half
             walls.append(Body(f"wall{axis}{'+' if sign > 0 else '-'}", Shape.primitive("box", extents=extents), pose_matrix(position)))
     return Scene(sphere, tuple(walls), (), 0.0)
+
+
+CUBE_EDGE, CUBE_PALM_GAP = 0.03, 0.01
+
+
+def cube_among_pins(spare: float) -> Scene:
+    """A cube on a table among four pins under a palm, square to the pins.
+
+    Neighbouring pins' surfaces are ``CUBE_EDGE + spare`` apart, so with
+    ``0 < spare < (sqrt(2) - 1) CUBE_EDGE`` the cube's face fits a gap but
+    its diagonal, which faces the gaps at the start, does not: the cube must
+    turn 45 degrees about z to pass. The palm is ``CUBE_PALM_GAP`` above it.
+    The probe axes are the ways out between the pins.
+    """
+    cube = Body("cube", Shape.primitive("box", extents=[CUBE_EDGE] * 3), pose_matrix([0, 0, CUBE_EDGE / 2]))
+    a = (CUBE_EDGE + spare + 2 * PIN_RADIUS) / np.sqrt(2)
+    pins = tuple(
+        Body(
+            f"pin{i + 1}",
+            Shape.primitive("cylinder", radius=PIN_RADIUS, height=0.04),
+            pose_matrix([a * np.cos(i * np.pi / 2), a * np.sin(i * np.pi / 2), 0.02]),
+        )
+        for i in range(4)
+    )
+    palm = Body(
+        "palm", Shape.primitive("box", extents=[0.2, 0.2, 0.01]), pose_matrix([0, 0, CUBE_EDGE + CUBE_PALM_GAP + 0.005])
+    )
+    between = (np.array([1.0, 1.0, 0.0]) / np.sqrt(2), np.array([1.0, -1.0, 0.0]) / np.sqrt(2))
+    return Scene(cube, pins + (palm,), (TABLE,), a, probe_axes=between)

@@ -3,12 +3,12 @@
 import numpy as np
 import pytest
 
-from cageplan.geometry.transforms import matrix_to_quat
+from cageplan.geometry.transforms import matrix_to_quat, quat_angle
 from cageplan.probes import probe_directions, run_probes
 from cageplan.query import Finder, QuerySettings, Verdict, run_query
 from cageplan.scene import Scene
 from cageplan.world import CollisionWorld
-from scenes import SPHERE_PIN_THRESHOLD, sphere_four_pins
+from scenes import SPHERE_PIN_THRESHOLD, cube_among_pins, sphere_four_pins
 
 DIAGONAL = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
 
@@ -53,3 +53,19 @@ def test_probe_escape_is_reported_as_found_by_the_probe_and_planning_is_skipped(
     below = Scene(below.object, below.effectors, below.environment, below.separation, probe_axes=(DIAGONAL,))
     caged = run_query(below, QuerySettings(planner="RRT", time_limit=0.3, seed=2, probes=True))
     assert caged.verdict is Verdict.NO_ESCAPE_FOUND and caged.found_by is None
+
+
+@pytest.mark.parametrize("spare, escapes", [(0.0024, True), (-0.001, False)])
+def test_a_square_block_turns_45_degrees_to_pass_a_gap_its_face_fits(spare, escapes):
+    # its 42.4 mm diagonal faces the gaps; its 30 mm face fits a 32.4 mm gap, not a 29 mm one
+    scene = cube_among_pins(spare)
+    world = CollisionWorld(scene, contact=2e-5, margin=1e-5)
+    start = np.concatenate([scene.object.pose[:3, 3], [1.0, 0.0, 0.0, 0.0]])
+    center, radius = scene.effector_sphere()
+    outcome = run_probes(
+        world.is_free, world.clearance, start, scene.probe_axes, center, radius + 0.03, 0.026, 5e-4, 1e-6, 200_000
+    )
+    assert outcome.escaped is escapes
+    if escapes:
+        assert outcome.description.startswith("probe: turn 45 deg about (0, 0, 1), then out along (0.707, ")
+        assert quat_angle(outcome.path[1, 3:], start[3:]) == pytest.approx(np.pi / 4)

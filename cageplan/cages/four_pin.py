@@ -67,6 +67,15 @@ class FourPinFamily(CageFamily):
         bodies.append(Body("palm", palm, palm_pose))
         return tuple(bodies)
 
+    def probe_axes(self) -> tuple:
+        # towards each pin and out between each two neighbours (the pins' midpoints at the unit opening)
+        yaw = np.radians(self.yaw_deg)
+        rotation = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
+        ratio = self.gripper.opening_ratio
+        pins = [np.array(p) for p in ((1.0, 0.0), (0.0, ratio), (-1.0, 0.0), (0.0, -ratio))]
+        ways = pins + [0.5 * (pins[i] + pins[(i + 1) % 4]) for i in range(4)]
+        return tuple(np.array([*(rotation @ w) / np.linalg.norm(w), 0.0]) for w in ways)
+
 
 def load_gripper(problems, key, value) -> GripperSpec | None:
     from ..effectors import read_definition_file

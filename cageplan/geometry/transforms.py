@@ -103,6 +103,25 @@ def pose_matrix(position=(0.0, 0.0, 0.0), rotation=None) -> np.ndarray:
     return transform
 
 
+def axis_angle_matrix(axis, angle: float) -> np.ndarray:
+    """Rotation by ``angle`` (radians) about ``axis`` (Rodrigues).
+
+    Parameters
+    ----------
+    axis : (3,) float
+        Need not be unit.
+    angle : float
+
+    Returns
+    -------
+    rotation : (3, 3) float
+    """
+    axis = np.asarray(axis, dtype=np.float64)
+    axis = axis / np.linalg.norm(axis)
+    cross = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * cross + (1.0 - np.cos(angle)) * (cross @ cross)
+
+
 def quat_angle(q0, q1) -> float:
     """Rotation angle in radians between two unit quaternions (sign-invariant)."""
     dot = abs(float(np.dot(q0, q1)))
