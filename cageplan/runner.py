@@ -21,6 +21,7 @@ from pathlib import Path
 from .errors import CageplanError
 from .query import QuerySettings, Verdict, run_query
 from .search import make_search, separation_verdict, summarize
+from .soft import has_soft_parts, soft_hold
 
 log = logging.getLogger(__name__)
 
@@ -86,6 +87,9 @@ def execute(job: QueryJob) -> dict:
 
     seed_process(job.seed)
     result = run_query(job.scene, job.settings)
+    hold = None
+    if job.trial == 0 and result.verdict is Verdict.NO_ESCAPE_FOUND and has_soft_parts(job.scene):
+        hold = soft_hold(job.scene, job.settings, job.seed)
     return {
         "cage": job.cage,
         "object": job.object,
@@ -110,6 +114,8 @@ def execute(job: QueryJob) -> dict:
         "path_length": result.path_length,
         "invalid_pairs": ";".join(result.invalid_pairs),
         "message": result.message,
+        "soft_samples": None if hold is None else hold.samples,
+        "soft_loose": None if hold is None else hold.loose,
         "config_hash": job.config_hash,
     }
 

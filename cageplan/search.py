@@ -9,7 +9,7 @@ where queries run.
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .query import Verdict
 
@@ -107,8 +107,9 @@ class CageSummary:
         With soft-layered effectors: the largest separation at which every
         soft layer presses on the object (exact geometry, :mod:`cageplan.soft`).
     grasp_max : float or None
-        ``min(caged_max, soft_contact_max)``: up to it, the rigid parts cage
-        the object (within the budget) and the soft parts hold it.
+        The largest caged separation (below ``escape_min``) at which no pose
+        sampled in the caged component was loose: there the rigid parts cage
+        the object and the soft parts hold it (:func:`cageplan.soft.soft_hold`).
     """
 
     cage: str
@@ -132,6 +133,7 @@ class CageSummary:
     analytic: dict
     soft_contact_max: float | None = None
     grasp_max: float | None = None
+    soft_holds: dict = field(default_factory=dict)
 
     def row(self) -> dict:
         """Flat row for ``summary.csv`` (DESIGN §8 columns first)."""
@@ -187,10 +189,18 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     margins = [float(r["margin"]) for r in rows if r.get("margin") is not None]
     contacts = [float(r["contact_tolerance"]) for r in rows if r.get("contact_tolerance") is not None]
     resolutions = [float(r["resolution"]) for r in rows if r.get("resolution") is not None]
-    soft = cage.family.soft_contact_max
-    grasp_max = None
-    if soft is not None and caged_max is not None:
-        grasp_max = min(caged_max, soft)
+    held = {
+        float(r["separation"])
+        for r in rows
+        if r.get("soft_samples") and r.get("soft_loose") == 0
+    }
+    holds = {
+        float(r["separation"]): (int(r["soft_loose"]), int(r["soft_samples"]))
+        for r in rows
+        if r.get("soft_samples") is not None
+    }
+    grasped = [s for s in caged if s in held]
+    grasp_max = max(grasped) if grasped else None
     return CageSummary(
         cage=cage.name,
         object=cage.object,
@@ -211,6 +221,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         contact_tolerance=max(contacts) if contacts else 0.0,
         resolution=min(resolutions) if resolutions else float("nan"),
         analytic=dict(cage.family.analytic),
-        soft_contact_max=soft,
+        soft_contact_max=cage.family.soft_contact_max,
         grasp_max=grasp_max,
+        soft_holds=holds,
     )

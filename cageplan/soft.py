@@ -8,20 +8,32 @@ conditions apart:
 
 - **caged by the rigid parts**: the escape queries see only the rigid cores
   (``Body.shape``). A soft layer gives way, so a cage must not rely on it.
-- **held by the soft parts**: every soft layer is compressed by the object at
-  its start pose. A layer of thickness ``t`` around a core at distance ``d``
-  from the object is compressed by ``t - d``. That is exact: the layer is the
-  set of points within ``t`` of the core, so it meets the object iff ``d < t``.
+- **held by the soft parts**: wherever the object goes inside its cage, some
+  soft layer presses on it, so it cannot sit loose. A layer of thickness
+  ``t`` around a core at distance ``d`` from the object is compressed by
+  ``t - d``. That is exact: the layer is the set of points within ``t`` of
+  the core, so it meets the object iff ``d < t``.
 
-A separation is a caging-based grasp when both hold. Along a sweep this is
-every caged separation up to ``soft_contact_max``, the largest separation at
-which every layer still presses on the object. The summary reports it as
+Two figures come out of the second condition:
+
+- ``soft_contact_max``: the largest separation at which every layer presses
+  on the object at its start pose (exact geometry, by bisection);
+- per caged separation, :func:`soft_hold`: poses sampled in the object's
+  caged component by a seeded tree grown from the start, and how many of
+  them no soft layer touches (``loose``). Like "no escape found", a hold is
+  evidence from samples, not a proof.
+
+A separation is a caging-based grasp when the rigid parts cage the object and
+no sampled pose is loose. The summary reports the largest such separation as
 ``grasp_max``.
 """
 
 from __future__ import annotations
 
 import logging
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from .scene import Body, Scene
 
@@ -31,6 +43,35 @@ log = logging.getLogger(__name__)
 CONTACT_TOLERANCE = 1e-7
 #: Farthest the search for the loss of soft contact looks, in object radii beyond the start.
 SEARCH_SPAN = 100.0
+#: Poses sampled in the caged component, start included.
+HOLD_SAMPLES = 200
+#: Extension attempts allowed per sample before the tree stops growing (a tight cage rejects most).
+HOLD_ATTEMPTS_PER_SAMPLE = 20
+#: Longest tree edge, in planning resolutions.
+HOLD_STEP = 4.0
+
+
+@dataclass(frozen=True)
+class SoftHold:
+    """Whether the soft layers hold the object anywhere in its caged component.
+
+    Attributes
+    ----------
+    samples : int
+        Poses sampled in the component (the start included).
+    loose : int
+        Sampled poses that no soft layer touches.
+    loose_pose : (7,) float
+        The first loose pose (empty when none).
+    """
+
+    samples: int
+    loose: int
+    loose_pose: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
+
+    @property
+    def held(self) -> bool:
+        return self.samples > 0 and self.loose == 0
 
 
 def soft_compressions(scene: Scene) -> dict[str, float]:
@@ -94,6 +135,77 @@ def soft_contact_max(family, start: float = 0.0) -> float | None:
         middle = 0.5 * (low + high)
         low, high = (middle, high) if pressed(middle) else (low, middle)
     return float(low)
+
+
+def has_soft_parts(scene: Scene) -> bool:
+    return any(body.soft_layer > 0 for body in scene.effectors)
+
+
+def soft_hold(scene: Scene, settings, seed: int, samples: int = HOLD_SAMPLES) -> SoftHold:
+    """Sample the object's caged component and count the poses no soft layer touches.
+
+    The component is sampled by a tree grown from the start pose against the
+    rigid parts only, at the query's planning margin and resolution: random
+    targets within one object radius ``L`` of the start, in any orientation,
+    reached in steps of at most ``HOLD_STEP`` resolutions (the metric is
+    translation plus ``L`` times the rotation angle). Each tree pose is then
+    tested against every soft layer.
+
+    Parameters
+    ----------
+    scene : Scene
+    settings : QuerySettings
+        Tolerances and resolution, as for the escape query.
+    seed : int
+    samples : int
+
+    Returns
+    -------
+    hold : SoftHold
+    """
+    from .certify import interpolate
+    from .geometry.transforms import random_quaternions
+    from .query import check_start, resolve_tolerances
+    from .world import CollisionWorld
+
+    tolerances = resolve_tolerances(scene, settings)
+    world = CollisionWorld(scene, contact=tolerances["contact_tolerance"], margin=tolerances["margin"])
+    start = check_start(world, scene.object.name)
+    if not start.ok:
+        return SoftHold(0, 0)
+    scale, step = scene.object_radius, HOLD_STEP * tolerances["resolution"]
+    rng = np.random.default_rng(seed)
+    nodes = np.zeros((samples, 7))
+    nodes[0] = np.concatenate([start.position, start.quat])
+    count = 1
+    for _ in range(samples * HOLD_ATTEMPTS_PER_SAMPLE):
+        if count >= samples:
+            break
+        offset = rng.normal(size=3)
+        offset *= scale * rng.random() ** (1.0 / 3.0) / np.linalg.norm(offset)
+        target = np.concatenate([nodes[0, :3] + offset, random_quaternions(rng, 1)[0]])
+        tree = nodes[:count]
+        turns = 2.0 * np.arccos(np.minimum(1.0, np.abs(tree[:, 3:] @ target[3:])))
+        gaps = np.linalg.norm(tree[:, :3] - target[:3], axis=1) + scale * turns
+        nearest = int(np.argmin(gaps))
+        fraction = min(1.0, step / max(float(gaps[nearest]), 1e-12))
+        new = interpolate(tree[nearest], target, fraction)
+        checks = max(1, int(np.ceil(fraction * gaps[nearest] / tolerances["resolution"])))
+        if all(world.is_free(*_split(interpolate(tree[nearest], new, k / checks))) for k in range(1, checks + 1)):
+            nodes[count] = new
+            count += 1
+    nodes = nodes[:count]
+    soft_worlds = [
+        (CollisionWorld(Scene(scene.object, (body,), ()), contact=0.0), body.soft_layer)
+        for body in scene.effectors
+        if body.soft_layer > 0
+    ]
+    loose = [n for n in nodes if all(w.clearance(*_split(n)) >= t for w, t in soft_worlds)]
+    return SoftHold(len(nodes), len(loose), loose[0] if loose else np.zeros(0))
+
+
+def _split(state):
+    return state[:3], state[3:]
 
 
 def _distance(obj: Body, core: Body) -> float:

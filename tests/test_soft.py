@@ -7,10 +7,10 @@ from cageplan.config import load_config
 from cageplan.errors import ConfigError
 from cageplan.query import QuerySettings, Verdict, run_query
 from cageplan.runner import Runner
-from cageplan.soft import soft_compressions
+from cageplan.soft import soft_compressions, soft_hold
 from conftest import REPO
 
-RADIUS, PIN, SLEEVE, PAD = 20.0, 5.0, 2.0, 3.0  # mm, as in examples/soft_grasp.yaml
+RADIUS, PIN, SLEEVE = 20.0, 5.0, 2.0  # mm, as in examples/soft_grasp.yaml
 RIGID_THRESHOLD = (2 * RADIUS + 2 * PIN) / np.sqrt(2)  # pins' surfaces 40 mm apart
 SOFT_THRESHOLD = RADIUS + PIN + SLEEVE  # sleeves leave the ball
 
@@ -32,9 +32,9 @@ def test_each_soft_layer_is_compressed_by_its_thickness_minus_the_gap(write_conf
     for separation in (25.0, 26.0, 26.5, 30.0):
         compressions = soft_compressions(family.scene(separation))
         gap = separation - RADIUS - PIN
+        assert sorted(compressions) == ["pin1", "pin2", "pin3", "pin4"]  # the palm is rigid
         for pin in ("pin1", "pin2", "pin3", "pin4"):
             assert compressions[pin] == pytest.approx(SLEEVE - gap, abs=1e-9)
-        assert compressions["palm"] == pytest.approx(PAD - 1.0, abs=1e-9)  # its rigid part is 1 mm above the ball
 
 
 def test_soft_contact_is_lost_where_the_sleeves_leave_the_ball(write_config):
@@ -53,17 +53,35 @@ def test_escape_queries_see_only_the_rigid_parts(write_config):
     assert squeeze.verdict is Verdict.ESCAPED, squeeze.message
 
 
-def test_grasp_max_is_the_caged_range_within_soft_contact(write_config, tmp_path):
-    config = soft_config(write_config, values="[26, 30, 38]")
-    (summary,), _ = Runner(config, tmp_path / "out").run()
+def test_the_sleeves_hold_the_ball_everywhere_in_its_cage_iff_they_reach_it_at_the_centre(write_config):
+    family = soft_cage(write_config).family
+    held = soft_hold(family.scene(SOFT_THRESHOLD - 0.5), QuerySettings(), seed=1)
+    assert held.samples > 20 and held.loose == 0  # 1.5 mm from every core: the nearest sleeve always presses
+    loose = soft_hold(family.scene(SOFT_THRESHOLD + 1.0), QuerySettings(), seed=1)
+    assert loose.loose > 0
+    assert np.allclose(loose.loose_pose[:3], family.object.pose[:3, 3])  # the start is already loose
+
+
+def test_grasp_max_is_the_largest_caged_separation_where_the_ball_is_held(write_config, tmp_path):
+    config = soft_config(write_config, values="[26, 28, 30, 38]")
+    (summary,), rows = Runner(config, tmp_path / "out").run()
     assert summary.caged_max == 30.0 and summary.escape_min == 38.0
     assert summary.soft_contact_max == pytest.approx(SOFT_THRESHOLD, abs=1e-5)
-    assert summary.grasp_max == pytest.approx(SOFT_THRESHOLD, abs=1e-5)  # min(caged_max, soft_contact_max)
-    assert summary.row()["grasp_max"] == summary.grasp_max
+    assert summary.grasp_max == 26.0  # at 28 and 30 the rigid pins still cage the ball, but it sits loose
+    assert summary.soft_holds[26.0][0] == 0 and summary.soft_holds[28.0][0] > 0
+    assert summary.row()["grasp_max"] == 26.0
+    assert [row["soft_samples"] is None for row in rows] == [False, False, False, True]  # no hold check once escaped
+
+
+def test_a_soft_cage_needs_a_soft_layer(write_config):
+    text = (REPO / "examples" / "soft_grasp.yaml").read_text().replace(", soft_layer: 2}", "}")
+    with pytest.raises(ConfigError) as error:
+        load_config(write_config(text))
+    assert error.value.problems == ["cages[0].effectors: a soft cage needs at least one effector with soft_layer > 0, got none"]
 
 
 def test_negative_soft_layer_is_a_config_error(write_config):
-    text = (REPO / "examples" / "soft_grasp.yaml").read_text().replace("soft_layer: 3}", "soft_layer: -3}")
+    text = (REPO / "examples" / "soft_grasp.yaml").read_text().replace("[0, -1, 0], soft_layer: 2}", "[0, -1, 0], soft_layer: -2}")
     with pytest.raises(ConfigError) as error:
         load_config(write_config(text))
-    assert error.value.problems == ["cages[0].effectors[4].soft_layer: must be >= 0, got -3"]
+    assert error.value.problems == ["cages[0].effectors[3].soft_layer: must be >= 0, got -2"]

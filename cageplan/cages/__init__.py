@@ -5,11 +5,13 @@ and ``build(problems, path, raw, obj, object_pose, environment)``.
 """
 
 from . import custom, four_pin, ring
+from .custom import SoftCageType
 from .pairs import PairCageType
 
 #: type name -> builder module
 CAGE_TYPES = {
     "custom": custom,
+    "soft": SoftCageType(),
     "ring": ring,
     "vertex-vertex": PairCageType("vertex-vertex"),
     "vertex-face": PairCageType("vertex-face"),

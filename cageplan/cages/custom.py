@@ -38,6 +38,20 @@ class CustomFamily(CageFamily):
         return tuple(axes)
 
 
+class SoftCageType:
+    """``type: soft``: a custom cage whose effectors must include soft layers (caging-based grasping)."""
+
+    keys = keys
+    required = required
+
+    def build(self, problems, path, raw, obj, object_pose, environment):
+        effectors = raw.get("effectors")
+        if isinstance(effectors, list) and not any(isinstance(e, dict) and e.get("soft_layer") for e in effectors):
+            problems.add(f"{path}.effectors", "a soft cage needs at least one effector with soft_layer > 0, got none")
+            return None
+        return build(problems, path, raw, obj, object_pose, environment)
+
+
 def build(problems, path, raw, obj, object_pose, environment):
     from ..config import parse_body
 

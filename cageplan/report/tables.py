@@ -111,11 +111,19 @@ def markdown(summaries, provenance: dict, plots: dict) -> str:
         if s.soft_contact_max is not None:
             lines.append("")
             lines.append(
-                f"Caging-based grasp: the rigid parts cage the object (evidence up to `caged_max`), and every soft layer "
-                f"presses on it up to `soft_contact_max` = {_md(s.soft_contact_max)}, so `grasp_max` = {_md(s.grasp_max)}."
+                f"Caging-based grasp: every soft layer presses on the object at its start up to `soft_contact_max` = "
+                f"{_md(s.soft_contact_max)}. `grasp_max` = {_md(s.grasp_max)} is the largest caged separation at which "
+                f"no pose sampled in the caged component was loose (evidence from samples, like `caged_max`)."
             )
-        lines += ["", "| separation | verdict |", "|---|---|"]
-        lines += [f"| {sep:.6g} | {verdict.value} |" for sep, verdict in s.verdicts.items()]
+        if s.soft_holds:
+            lines += ["", "| separation | verdict | loose / sampled poses |", "|---|---|---|"]
+            for sep, verdict in s.verdicts.items():
+                loose, samples = s.soft_holds.get(sep, (None, None))
+                cell = "—" if samples is None else f"{loose} / {samples}"
+                lines.append(f"| {sep:.6g} | {verdict.value} | {cell} |")
+        else:
+            lines += ["", "| separation | verdict |", "|---|---|"]
+            lines += [f"| {sep:.6g} | {verdict.value} |" for sep, verdict in s.verdicts.items()]
         for plot in plots.get(s.cage, []):
             lines += ["", f"![{s.cage}]({plot})"]
     lines.append("")
