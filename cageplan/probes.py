@@ -201,24 +201,32 @@ def run_probes(
             ok, path, lowest = certified([position, position + out * direction])
             if ok:
                 return ProbeOutcome(True, checks, steps, path, lowest, f"probe: straight out along {_fmt(direction)}")
+    def slide_out(corner, turn, skip=None) -> tuple[np.ndarray, float, np.ndarray] | None:
+        """A certified path start → ``corner`` → straight out, at orientation ``turn`` from ``corner`` on."""
+        nonlocal checks
+        for slide_direction in directions:
+            if skip is not None and abs(slide_direction @ skip) >= SLIDE_SPREAD:
+                continue
+            if checks + steps >= budget:
+                return None
+            distance = _distance_to_sphere(corner, slide_direction, goal_center, goal_radius)
+            stretch, used = free_stretch(corner, slide_direction, distance, turn=turn)
+            checks += used
+            if stretch < distance:
+                continue
+            ok, path, lowest = certified([position, corner, corner + distance * slide_direction], [quat, turn, turn])
+            if ok:
+                return path, lowest, slide_direction
+        return None
+
     for lift_direction, reach in zip(directions, reaches):
         reach = min(reach, settings.max_lift * length_scale)
         for lift in (reach * (k + 0.5) / settings.lifts for k in range(settings.lifts) if reach > 0):
-            corner = position + lift * lift_direction
-            for slide_direction in directions:
-                if abs(slide_direction @ lift_direction) >= SLIDE_SPREAD:
-                    continue
-                if checks + steps >= budget:
-                    break
-                distance = _distance_to_sphere(corner, slide_direction, goal_center, goal_radius)
-                stretch, used = free_stretch(corner, slide_direction, distance)
-                checks += used
-                if stretch < distance:
-                    continue
-                ok, path, lowest = certified([position, corner, corner + distance * slide_direction])
-                if ok:
-                    words = f"probe: {lift:.4g} along {_fmt(lift_direction)}, then out along {_fmt(slide_direction)}"
-                    return ProbeOutcome(True, checks, steps, path, lowest, words)
+            found = slide_out(position + lift * lift_direction, quat, skip=lift_direction)
+            if found is not None:
+                path, lowest, slide = found
+                words = f"probe: {lift:.4g} along {_fmt(lift_direction)}, then out along {_fmt(slide)}"
+                return ProbeOutcome(True, checks, steps, path, lowest, words)
     axes_once = directions[::2]  # one sign per axis: the angles carry both senses
     start_rotation = quat_to_matrix(quat)
     for axis in axes_once:
@@ -235,19 +243,11 @@ def run_probes(
                     break
             if blocked:
                 continue
-            for slide_direction in directions:
-                if checks + steps >= budget:
-                    break
-                distance = _distance_to_sphere(position, slide_direction, goal_center, goal_radius)
-                stretch, used = free_stretch(position, slide_direction, distance, turn=turned)
-                checks += used
-                if stretch < distance:
-                    continue
-                out = position + distance * slide_direction
-                ok, path, lowest = certified([position, position, out], [quat, turned, turned])
-                if ok:
-                    words = f"probe: turn {degrees:g} deg about {_fmt(axis)}, then out along {_fmt(slide_direction)}"
-                    return ProbeOutcome(True, checks, steps, path, lowest, words)
+            found = slide_out(position, turned)
+            if found is not None:
+                path, lowest, slide = found
+                words = f"probe: turn {degrees:g} deg about {_fmt(axis)}, then out along {_fmt(slide)}"
+                return ProbeOutcome(True, checks, steps, path, lowest, words)
     return ProbeOutcome(False, checks, steps)
 
 

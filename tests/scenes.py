@@ -16,17 +16,22 @@ PIN_RADIUS = 0.005
 SPHERE_PIN_THRESHOLD = (2 * SPHERE_RADIUS + 2 * PIN_RADIUS) / np.sqrt(2)
 
 
-def sphere_four_pins(s: float) -> Scene:
-    """A sphere on a table among four vertical pins under a palm."""
-    sphere = Body("sphere", Shape.primitive("sphere", radius=SPHERE_RADIUS), pose_matrix([0, 0, SPHERE_RADIUS]))
-    pins = tuple(
+def four_pins(distance: float, height: float) -> tuple:
+    """Vertical pins standing on the table on the x and y axes, ``distance`` from the origin."""
+    return tuple(
         Body(
             f"pin{i + 1}",
-            Shape.primitive("cylinder", radius=PIN_RADIUS, height=0.06),
-            pose_matrix([s * np.cos(i * np.pi / 2), s * np.sin(i * np.pi / 2), 0.03]),
+            Shape.primitive("cylinder", radius=PIN_RADIUS, height=height),
+            pose_matrix([distance * np.cos(i * np.pi / 2), distance * np.sin(i * np.pi / 2), 0.5 * height]),
         )
         for i in range(4)
     )
+
+
+def sphere_four_pins(s: float) -> Scene:
+    """A sphere on a table among four vertical pins under a palm."""
+    sphere = Body("sphere", Shape.primitive("sphere", radius=SPHERE_RADIUS), pose_matrix([0, 0, SPHERE_RADIUS]))
+    pins = four_pins(s, 0.06)
     palm = Body("palm", Shape.primitive("box", extents=[0.2, 0.2, 0.01]), pose_matrix([0, 0, 0.065]))
     return Scene(sphere, pins + (palm,), (TABLE,), s)
 
@@ -92,17 +97,9 @@ def cube_among_pins(spare: float) -> Scene:
     The probe axes are the ways out between the pins.
     """
     cube = Body("cube", Shape.primitive("box", extents=[CUBE_EDGE] * 3), pose_matrix([0, 0, CUBE_EDGE / 2]))
-    a = (CUBE_EDGE + spare + 2 * PIN_RADIUS) / np.sqrt(2)
-    pins = tuple(
-        Body(
-            f"pin{i + 1}",
-            Shape.primitive("cylinder", radius=PIN_RADIUS, height=0.04),
-            pose_matrix([a * np.cos(i * np.pi / 2), a * np.sin(i * np.pi / 2), 0.02]),
-        )
-        for i in range(4)
-    )
+    pins = four_pins((CUBE_EDGE + spare + 2 * PIN_RADIUS) / np.sqrt(2), 0.04)
     palm = Body(
         "palm", Shape.primitive("box", extents=[0.2, 0.2, 0.01]), pose_matrix([0, 0, CUBE_EDGE + CUBE_PALM_GAP + 0.005])
     )
     between = (np.array([1.0, 1.0, 0.0]) / np.sqrt(2), np.array([1.0, -1.0, 0.0]) / np.sqrt(2))
-    return Scene(cube, pins + (palm,), (TABLE,), a, probe_axes=between)
+    return Scene(cube, pins + (palm,), (TABLE,), pins[0].pose[0, 3], probe_axes=between)
