@@ -77,3 +77,21 @@ def test_sweep_asks_once():
     search = SweepSearch([0.1, 0.2])
     assert search.next_separations() == [0.1, 0.2]
     assert search.next_separations() == []
+
+
+def test_committed_results_never_escape_below_an_analytic_sufficient_bound():
+    # A certified escape below analytic_caged_max would mean the planner escaped where theory says no escape
+    # exists: a bug in the bound, the placement or the certification.
+    import json
+
+    from conftest import REPO
+
+    checked = 0
+    for path in sorted((REPO / "results").glob("*/summary.json")):
+        for row in json.loads(path.read_text())["cages"]:
+            bound = row.get("analytic_caged_max")
+            if bound is None:
+                continue
+            checked += 1
+            assert row["escape_min"] is None or row["escape_min"] > bound, (path.parent.name, row["cage"])
+    assert checked >= 10  # the curved-effector, four-pin and whole-arm cages with a bound
