@@ -14,9 +14,12 @@ tried in this order:
 The directions and turn axes are the world axes and the cage's own
 (``Scene.probe_axes``: the pair's normal, the effectors' axes, the ways out
 between effectors). The lifts ``t`` are spread over the free stretch along
-``d1``, the turns ``θ`` are ``TURN_ANGLES``, and ``D`` reaches the goal sphere. A probe that passes the discrete check at the planning
-resolution is certified exactly like a planner path, so an escape found by
-a probe is as trustworthy as any other. Probes use no randomness, and their
+``d1``, the turns ``θ`` are ``TURN_ANGLES``, and ``D`` reaches the goal sphere. The slides are tried from the widest start first (the largest
+clearance where the slide begins), because certification advances in steps
+of the clearance: a slide that grazes the table costs thousands of them, one
+lifted a millimetre off it a few hundred. A probe that passes the discrete
+check at the planning resolution is certified exactly like a planner path,
+so an escape found by a probe is as trustworthy as any other. Probes use no randomness, and their
 work is capped by a number of validity checks, not by time. The same scene
 therefore always gives the same answer.
 """
@@ -52,13 +55,19 @@ class ProbeSettings:
         Lift lengths tried along each direction, spread over its free stretch.
     max_lift : float
         Longest lift, in object radii ``L``.
-    max_work : int
-        Validity checks plus certification steps over all probes of one query.
+    max_checks : int
+        Discrete validity checks over all probes of one query.
+    max_candidates : int
+        Probes that pass the discrete check (and go on to certification) before the search stops.
+    max_certify_steps : int
+        Clearance evaluations over all certifications of one query.
     """
 
     lifts: int = 10
     max_lift: float = 1.5
-    max_work: int = 40_000
+    max_checks: int = 40_000
+    max_candidates: int = 64
+    max_certify_steps: int = 20_000
 
 
 @dataclass(frozen=True)
@@ -156,99 +165,104 @@ def run_probes(
     """
     start = np.asarray(start, dtype=np.float64)
     position, quat = start[:3], start[3:]
-    checks = steps = 0
+    checks = steps = tried = 0
     directions = probe_directions(axes)
-    budget = settings.max_work
 
-    def free_stretch(origin, direction, longest, refine=False, turn=quat) -> tuple[float, int]:
-        """How far ``origin`` moves along ``direction`` before the first invalid check, and the checks spent.
+    def spent() -> bool:
+        return checks >= settings.max_checks or steps >= settings.max_certify_steps or tried >= settings.max_candidates
+
+    def free_stretch(origin, direction, longest, refine=False, turn=quat) -> float:
+        """How far ``origin`` moves along ``direction`` before the first invalid check.
 
         With ``refine``, the blocked step is bisected down to 1/64 of the
         resolution: a lift must be able to land in a window narrower than a step.
         """
+        nonlocal checks
         count = int(np.ceil(longest / resolution))
         for k in range(1, count + 1):
+            checks += 1
             if not is_free(origin + k * resolution * direction, turn):
-                low, high, used = (k - 1) * resolution, k * resolution, k
+                low, high = (k - 1) * resolution, k * resolution
                 while refine and high - low > resolution / 64:
                     middle = 0.5 * (low + high)
-                    used += 1
+                    checks += 1
                     low, high = (middle, high) if is_free(origin + middle * direction, turn) else (low, middle)
-                return low, used
-        return longest, count
+                return low
+        return longest
 
-    def certified(points, quats=None) -> tuple[bool, np.ndarray, float]:
-        nonlocal steps
-        quats = quats or [quat] * len(points)
-        path = np.array([np.concatenate([p, q]) for p, q in zip(points, quats)])
-        allowed = max(1, min(max_certify_steps, budget - checks - steps))
-        certificate = certify_path(path, clearance, length_scale, floor, allowed)
-        steps += certificate.steps
-        if not certificate.certified:
-            log.debug("probe rejected by certification: %s", certificate.reason)
-        return certificate.certified, path, certificate.min_clearance
-
-    # straight escapes first: the simplest path wins
-    reaches = []
-    for direction in directions:
-        if checks + steps >= budget:
-            break
-        out = _distance_to_sphere(position, direction, goal_center, goal_radius)
-        reach, used = free_stretch(position, direction, out, refine=True)
-        checks += used
-        reaches.append(reach)
-        if reach >= out:
-            ok, path, lowest = certified([position, position + out * direction])
-            if ok:
-                return ProbeOutcome(True, checks, steps, path, lowest, f"probe: straight out along {_fmt(direction)}")
-    def slide_out(corner, turn, skip=None) -> tuple[np.ndarray, float, np.ndarray] | None:
-        """A certified path start → ``corner`` → straight out, at orientation ``turn`` from ``corner`` on."""
-        nonlocal checks
+    def slide_out(corner, turn, words, skip=None) -> ProbeOutcome | None:
+        """The first straight slide out from ``corner`` (at orientation ``turn``) that is certified."""
+        nonlocal steps, tried
         for slide_direction in directions:
             if skip is not None and abs(slide_direction @ skip) >= SLIDE_SPREAD:
                 continue
-            if checks + steps >= budget:
+            if spent():
                 return None
             distance = _distance_to_sphere(corner, slide_direction, goal_center, goal_radius)
-            stretch, used = free_stretch(corner, slide_direction, distance, turn=turn)
-            checks += used
-            if stretch < distance:
+            if free_stretch(corner, slide_direction, distance, turn=turn) < distance:
                 continue
-            ok, path, lowest = certified([position, corner, corner + distance * slide_direction], [quat, turn, turn])
-            if ok:
-                return path, lowest, slide_direction
+            tried += 1
+            ends = ((position, quat), (corner, turn), (corner + distance * slide_direction, turn))
+            path = np.array([np.concatenate(e) for e in ends])
+            allowed = min(max_certify_steps, settings.max_certify_steps - steps)
+            certificate = certify_path(path, clearance, length_scale, floor, allowed)
+            steps += certificate.steps
+            if certificate.certified:
+                words = f"{words}out along {_fmt(slide_direction)}"
+                return ProbeOutcome(True, checks, steps, path, certificate.min_clearance, words)
+            log.debug("probe rejected by certification: %s", certificate.reason)
         return None
 
-    for lift_direction, reach in zip(directions, reaches):
-        reach = min(reach, settings.max_lift * length_scale)
-        for lift in (reach * (k + 0.5) / settings.lifts for k in range(settings.lifts) if reach > 0):
-            found = slide_out(position + lift * lift_direction, quat, skip=lift_direction)
-            if found is not None:
-                path, lowest, slide = found
-                words = f"probe: {lift:.4g} along {_fmt(lift_direction)}, then out along {_fmt(slide)}"
-                return ProbeOutcome(True, checks, steps, path, lowest, words)
-    axes_once = directions[::2]  # one sign per axis: the angles carry both senses
+    # 1. corners where a slide may start: the start itself (straight out), lifted poses, turned poses
+    corners = [(position, quat, "probe: straight ", None)]
+    for direction in directions:
+        if spent():
+            break
+        out = _distance_to_sphere(position, direction, goal_center, goal_radius)
+        reach = min(free_stretch(position, direction, out, refine=True), settings.max_lift * length_scale)
+        for lift in _lifts(reach, resolution, settings.lifts):
+            corners.append((position + lift * direction, quat, f"probe: {lift:.4g} along {_fmt(direction)}, then ", direction))
     start_rotation = quat_to_matrix(quat)
-    for axis in axes_once:
+    for axis in directions[::2]:  # one sign per axis: the angles carry both senses
         for degrees in TURN_ANGLES:
-            if checks + steps >= budget:
+            if spent():
                 break
             turned = matrix_to_quat(axis_angle_matrix(axis, np.radians(degrees)) @ start_rotation)
             turns = int(np.ceil(np.radians(abs(degrees)) * length_scale / resolution))
-            blocked = False
+            free = True
             for k in range(1, turns + 1):
                 checks += 1
                 if not is_free(position, interpolate(start, np.concatenate([position, turned]), k / turns)[3:]):
-                    blocked = True
+                    free = False
                     break
-            if blocked:
-                continue
-            found = slide_out(position, turned)
-            if found is not None:
-                path, lowest, slide = found
-                words = f"probe: turn {degrees:g} deg about {_fmt(axis)}, then out along {_fmt(slide)}"
-                return ProbeOutcome(True, checks, steps, path, lowest, words)
+            if free:
+                corners.append((position, turned, f"probe: turn {degrees:g} deg about {_fmt(axis)}, then ", None))
+    # 2. slides out of the widest corners first: certification advances in steps of the clearance
+    widths = [clearance(corner, turn) for corner, turn, _, _ in corners]
+    for index in np.argsort(-np.asarray(widths), kind="stable"):
+        if spent():
+            break
+        found = slide_out(*corners[index])
+        if found is not None:
+            return found
     return ProbeOutcome(False, checks, steps)
+
+
+def _lifts(reach: float, resolution: float, count: int) -> list[float]:
+    """Lift lengths within ``reach``: ``count`` spread evenly, and small ones doubling from a quarter step.
+
+    The small ones matter where only a low lift is free to slide: a handle
+    sliding out under a fingertip must stay below it, however high it could
+    rise around the finger.
+    """
+    if reach <= 0:
+        return []
+    even = [reach * (k + 0.5) / count for k in range(count)]
+    small, lift = [], 0.25 * resolution
+    while lift < even[0]:
+        small.append(lift)
+        lift *= 2.0
+    return small + even
 
 
 def _distance_to_sphere(point, direction, center, radius) -> float:

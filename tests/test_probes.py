@@ -30,12 +30,15 @@ def probe(scene, axes):
 
 
 @pytest.mark.parametrize("offset, escapes", [(-0.001, False), (0.001, True)])
-def test_sphere_goes_straight_out_between_two_pins_iff_the_gap_exceeds_its_diameter(offset, escapes):
+def test_sphere_slides_out_between_two_pins_iff_the_gap_exceeds_its_diameter(offset, escapes):
     scene = sphere_four_pins(SPHERE_PIN_THRESHOLD + offset)
     outcome = probe(scene, [DIAGONAL])
     assert outcome.escaped is escapes
     if escapes:
-        assert outcome.description.startswith("probe: straight out along (0.707, 0.707, 0)")
+        # the widest start for the slide: lifted off the table, halfway to the palm
+        assert outcome.description.startswith("probe: 0.009004 along (0, 0, 1), then out along (0.707, 0.707, 0)")
+        slide = outcome.path[2, :3] - outcome.path[1, :3]
+        assert np.allclose(slide / np.linalg.norm(slide), DIAGONAL)
         assert outcome.min_clearance > 0
     # along the world axes alone, every straight way out runs into a pin or the palm
     assert probe(scene, []).escaped is False

@@ -81,7 +81,9 @@ def test_sweep_asks_once():
 
 def test_committed_results_never_escape_below_an_analytic_sufficient_bound():
     # A certified escape below analytic_caged_max would mean the planner escaped where theory says no escape
-    # exists: a bug in the bound, the placement or the certification.
+    # exists: a bug in the bound, the placement or the certification. Escapes are certified for the object
+    # eroded by the contact tolerance, which lowers a width threshold by 2 delta times the cage's gain
+    # (2 sqrt 2 delta for the four-pin gap): 4 delta of slack.
     import json
 
     from conftest import REPO
@@ -93,5 +95,19 @@ def test_committed_results_never_escape_below_an_analytic_sufficient_bound():
             if bound is None:
                 continue
             checked += 1
-            assert row["escape_min"] is None or row["escape_min"] > bound, (path.parent.name, row["cage"])
+            slack = 4.0 * row["contact_tolerance"]
+            assert row["escape_min"] is None or row["escape_min"] > bound - slack, (path.parent.name, row["cage"])
     assert checked >= 10  # the curved-effector, four-pin and whole-arm cages with a bound
+
+
+def test_report_explains_an_escape_just_below_the_analytic_bound():
+    from cageplan.report.tables import markdown
+
+    rows = rows_for({0.0199: [Verdict.NO_ESCAPE_FOUND], 0.019999: [Verdict.ESCAPED]})
+    summary = summarize(fake_cage(), "m", rows)
+    assert summary.escape_min < summary.analytic["analytic_caged_max"]
+    text = markdown([summary], {}, {})
+    assert (
+        "`escape_min` is 1e-06 m below `analytic_caged_max`: the escape is certified for the object eroded by "
+        "δ = 2e-05 m, which narrows it by 2δ." in text
+    )

@@ -108,6 +108,13 @@ def markdown(summaries, provenance: dict, plots: dict) -> str:
         if s.analytic:
             lines.append("")
             lines.append("Analytic reference: " + ", ".join(f"`{k}` = {_md(v)}" for k, v in s.analytic.items()))
+            bound = s.analytic.get("analytic_caged_max")
+            if bound is not None and s.escape_min is not None and s.escape_min <= bound:
+                lines.append("")
+                lines.append(
+                    f"`escape_min` is {bound - s.escape_min:.3g} {s.units} below `analytic_caged_max`: the escape is "
+                    f"certified for the object eroded by δ = {s.contact_tolerance:.3g} {s.units}, which narrows it by 2δ."
+                )
         if s.soft_contact_max is not None:
             lines.append("")
             lines.append(
