@@ -205,7 +205,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 98e7d71f73faed14
+  config_hash: c6640c553d17a716
 - name: hex_nut-roll20
   type: four-pin
   object: hex_nut
@@ -232,7 +232,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0c443762ad7faab7
+  config_hash: e2b9da7cd7c3646c
 - name: block-roll0
   type: four-pin
   object: block
@@ -259,7 +259,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 29b5d4368278a859
+  config_hash: 900bef5bf3f33e79
 - name: block-roll20
   type: four-pin
   object: block
@@ -286,7 +286,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d29970987bb11c81
+  config_hash: 0310fa0f7efaa4fd
 - name: gear-roll0
   type: four-pin
   object: gear
@@ -313,7 +313,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 28623c3eea49dc74
+  config_hash: a46eb75e7b969752
 - name: gear-roll20
   type: four-pin
   object: gear
@@ -340,7 +340,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f76444f41e5b28e4
+  config_hash: 8c6a991d52b042c5
 - name: bracket-roll0
   type: four-pin
   object: bracket
@@ -367,7 +367,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a05bdce16a838e7d
+  config_hash: 03c24f3f55a559f4
 - name: bracket-roll20
   type: four-pin
   object: bracket
@@ -394,7 +394,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f4c611c854c01c64
+  config_hash: 9c5b983ad0ef6e67
 - name: piston-roll0
   type: four-pin
   object: piston
@@ -421,4 +421,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1817908bab5761e6
+  config_hash: c989e51be539d362

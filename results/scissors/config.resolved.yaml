@@ -88,7 +88,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 19777fd7dec381f1
+  config_hash: 65309e3cc9cecc99
 - name: parametric-closed-2-fingers
   type: ring
   object: scissors_closed
@@ -118,7 +118,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e2a98c0e314da488
+  config_hash: c7a5ca94f1e68407
 - name: ycb-scan-1-finger
   type: ring
   object: ycb_scissors
@@ -150,7 +150,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: eb4b686ba919bf6e
+  config_hash: 1859ae0e227af3ce
 - name: ycb-scan-2-fingers
   type: ring
   object: ycb_scissors
@@ -182,7 +182,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 694851bd5e02a1bf
+  config_hash: 0b9ff4c75de5cb85
 - name: parametric-open-closing
   type: ring
   object: scissors_open
@@ -208,4 +208,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 97e855914118f180
+  config_hash: e9676a9bd98cdea8

@@ -91,7 +91,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2778c12ce79010df
+  config_hash: cd51e27536683297
 - name: tetrahedron-vf-cup-plate
   type: vertex-face
   object: tetrahedron
@@ -123,4 +123,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4dfae19783d6469b
+  config_hash: b96b24c9b6b8a9b8
