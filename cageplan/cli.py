@@ -247,9 +247,13 @@ def _summary_text(summaries, out_dir: Path, reused: int) -> str:
     def cell(value):
         return "-" if value is None else f"{value:.6g}"
 
-    lines = [f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}"]
+    soft = any(s.soft_contact_max is not None for s in summaries)  # caging-based grasps: show how far they hold
+    lines = [f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}" + (f" {'grasp_max':>10}" if soft else "")]
     for s in summaries:
-        lines.append(f"{s.cage:<28} {s.object:<14} {cell(s.caged_max):>10} {cell(s.escape_min):>10} {s.queries:>7}")
+        lines.append(
+            f"{s.cage:<28} {s.object:<14} {cell(s.caged_max):>10} {cell(s.escape_min):>10} {s.queries:>7}"
+            + (f" {cell(s.grasp_max):>10}" if soft else "")
+        )
     note = f" ({reused} resumed)" if reused else ""
     lines.append(f"results written to {out_dir}/{note}")
     return "\n".join(lines) + "\n"

@@ -85,3 +85,15 @@ def test_negative_soft_layer_is_a_config_error(write_config):
     with pytest.raises(ConfigError) as error:
         load_config(write_config(text))
     assert error.value.problems == ["cages[0].effectors[3].soft_layer: must be >= 0, got -2"]
+
+
+def test_verify_prints_grasp_max_for_soft_cages(write_config, tmp_path, capsys):
+    from cageplan.cli import main
+
+    text = (REPO / "examples" / "soft_grasp.yaml").read_text()
+    text = text.replace("separation: {start: 25, stop: 43, step: 1}", "separation: {values: [26, 28, 38]}")
+    path = write_config(text.replace("trials: 3", "trials: 1"))
+    assert main(["verify", str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].split() == ["cage", "object", "caged_max", "escape_min", "queries", "grasp_max"]
+    assert lines[1].split() == ["soft-sleeved-pins", "ball", "28", "38", "3", "26"]
