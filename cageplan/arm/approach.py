@@ -154,14 +154,51 @@ def densify(waypoints: np.ndarray, step: float = RECHECK_STEP) -> np.ndarray:
     return np.array(dense)
 
 
+def shortcut(waypoints: np.ndarray, is_valid, step: float = RECHECK_STEP) -> np.ndarray | None:
+    """Greedy line-of-sight shortcutting, with every kept segment checked densely.
+
+    From each kept waypoint, jump to the farthest later waypoint that a
+    straight segment reaches with every configuration ``step`` apart (max
+    norm) valid. Deterministic, and cheaper than OMPL's ``simplifyMax`` by the
+    many random shortcut attempts it makes.
+
+    Parameters
+    ----------
+    waypoints : (k, n) float
+    is_valid : callable
+        ``is_valid(q (n,)) -> bool``.
+    step : float
+
+    Returns
+    -------
+    path : (m, n) float or None
+        ``None`` when even consecutive waypoints fail the dense check.
+    """
+
+    def clear(a, b) -> bool:
+        count = max(1, int(np.ceil(np.abs(b - a).max() / step)))
+        return all(is_valid(a + (b - a) * t) for t in np.linspace(0.0, 1.0, count + 1)[1:])
+
+    kept, here = [waypoints[0]], 0
+    while here < len(waypoints) - 1:
+        for there in range(len(waypoints) - 1, here, -1):
+            if clear(waypoints[here], waypoints[there]):
+                kept.append(waypoints[there])
+                here = there
+                break
+        else:
+            return None
+    return np.array(kept)
+
+
 def plan_joint_path(world: RobotWorld, q_start, q_goal, time_limit: float = 2.0, planner: str = "RRTConnect") -> JointPath:
-    """Plan from ``q_start`` to ``q_goal``, simplify, and re-check densely.
+    """Plan from ``q_start`` to ``q_goal``, then shortcut with densely checked segments (:func:`shortcut`).
 
     Raises
     ------
     PlanningFailure
         Invalid start or goal (naming the colliding pairs), no exact path in
-        time, or a simplified path that fails the dense re-check.
+        time, or a planned path whose segments fail the dense check.
     """
     from ompl import base as ob
 
@@ -214,13 +251,12 @@ def plan_joint_path(world: RobotWorld, q_start, q_goal, time_limit: float = 2.0,
     )
     if not pdef.hasExactSolution():
         raise PlanningFailure(f"no collision-free approach path found within {time_limit:g} s ({planner})")
-    from ompl import geometric as og
-
     path = pdef.getSolutionPath()
-    og.PathSimplifier(si).simplifyMax(path)
-    waypoints = np.array([[path.getState(k)[i] for i in range(n)] for k in range(path.getStateCount())])
+    planned = np.array([[path.getState(k)[i] for i in range(n)] for k in range(path.getStateCount())])
+    waypoints = shortcut(planned, world.is_valid)
     elapsed = time.perf_counter() - began
-    for q in densify(waypoints):
-        if not world.is_valid(q):
-            raise PlanningFailure(f"simplified approach path fails the dense re-check at {np.round(q, 4).tolist()}")
+    if waypoints is None:
+        raise PlanningFailure(
+            f"the planned approach path fails the dense check (every {RECHECK_STEP:g} rad) between two of its {len(planned)} states"
+        )
     return JointPath(waypoints, elapsed, world.checks - checks_before)

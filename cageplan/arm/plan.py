@@ -5,8 +5,8 @@ The whole-arm grasping paper's Algorithm 2 (and the scissors paper's insertion):
 1. pre-shape: the cage's effector placement at ``s_pre = caged_max - margin``
    (``caged_max`` from the cage's ``summary.json``), reached by IK;
 2. approach: a joint-space OMPL path from the initial configuration, checked
-   by FCL against the object, the table and the robot itself, simplified and
-   re-checked densely;
+   by FCL against the object, the table and the robot itself, then shortcut
+   greedily with every kept segment checked densely;
 3. squeeze: the separation only decreases, tracked by damped-least-squares
    IK, until the effectors touch the object; every waypoint keeps
    ``s <= caged_max``.
