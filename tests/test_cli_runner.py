@@ -68,6 +68,12 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
     assert "| ring | ring | custom | m | — | 0.012 | 0.022 | yes | 4 |" in markdown
     assert "![ring](plots/ring.png)" in markdown
     assert "0.012" in captured.out and "[4/4" in captured.err
+    import yaml
+
+    resolved = yaml.safe_load((out / "config.resolved.yaml").read_text())
+    assert resolved["cages"][0]["planner"] == {
+        "names": ["RRT", "RRTConnect"], "time_limit": 1.5, "trials": 2, "seed": 5, "resolution": None, "probes": True
+    }
 
 
 def test_bisection_brackets_the_tube_diameter(write_config, tmp_path):

@@ -30,13 +30,7 @@ def resolved_config(config) -> dict:
                 "separations": list(cage.separation.values),
                 "tolerance": cage.separation.tolerance,
                 "contact_separation": cage.family.contact_separation,
-                "planner": {
-                    "names": list(cage.planner.names),
-                    "time_limit": cage.planner.time_limit,
-                    "trials": cage.planner.trials,
-                    "seed": cage.planner.seed,
-                    "resolution": cage.planner.resolution,
-                },
+                "planner": {**cage.planner.__dict__, "names": list(cage.planner.names)},
                 "tolerances": dict(cage.tolerances.__dict__),
                 "config_hash": cage.config_hash,
             }

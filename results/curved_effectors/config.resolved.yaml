@@ -510,6 +510,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -539,6 +540,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -568,6 +570,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -597,6 +600,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -626,6 +630,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -655,6 +660,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -684,6 +690,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -713,6 +720,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -742,6 +750,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -771,6 +780,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -800,6 +810,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -829,6 +840,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -858,6 +870,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -887,6 +900,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -916,6 +930,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -945,6 +960,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -974,6 +990,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1003,6 +1020,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1032,6 +1050,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1061,6 +1080,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1090,6 +1110,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1119,6 +1140,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1148,6 +1170,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1177,6 +1200,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1206,6 +1230,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1235,6 +1260,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1264,6 +1290,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1293,6 +1320,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1322,6 +1350,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1351,6 +1380,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1380,6 +1410,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1409,6 +1440,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1438,6 +1470,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1467,6 +1500,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1496,6 +1530,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1525,6 +1560,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1554,6 +1590,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -1583,6 +1620,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null

@@ -201,6 +201,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -228,6 +229,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -255,6 +257,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -282,6 +285,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -309,6 +313,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -336,6 +341,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -363,6 +369,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -390,6 +397,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -417,6 +425,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null

@@ -136,6 +136,7 @@ cages:
     trials: 2
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null

@@ -84,6 +84,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -114,6 +115,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -146,6 +148,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -178,6 +181,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -204,6 +208,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null

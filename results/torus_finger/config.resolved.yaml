@@ -155,6 +155,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -184,6 +185,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null

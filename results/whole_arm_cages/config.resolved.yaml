@@ -87,6 +87,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
@@ -119,6 +120,7 @@ cages:
     trials: 3
     seed: 1
     resolution: null
+    probes: true
   tolerances:
     contact: null
     margin: null
