@@ -159,7 +159,14 @@ def verify(args) -> int:
     runner = Runner(config, out_dir, workers=workers, resume=args.resume, progress=sys.stderr, scheduler=args.scheduler)
     summaries, rows = runner.run()
     write_outputs(
-        config, out_dir, summaries, rows, started=started, workers=args.scheduler or workers, plots=not args.no_plots
+        config,
+        out_dir,
+        summaries,
+        rows,
+        started=started,
+        workers=args.scheduler or workers,
+        plots=not args.no_plots,
+        resumed=runner.reused,
     )
     sys.stdout.write(_summary_text(summaries, out_dir, runner.reused))
     return EXIT_OK

@@ -136,6 +136,7 @@ def test_resume_after_a_kill_loses_nothing_and_redoes_nothing(write_config, tmp_
     assert after[: len(before)] == before  # finished rows kept as they were
     assert f"({len(before)} resumed)" in stdout
     assert stderr.count("(resumed)") == len(before)
+    assert json.loads((out / "provenance.json").read_text())["queries_resumed"] == len(before)
 
 
 def test_stderr_is_free_of_nanobind_leak_lines(write_config, tmp_path):

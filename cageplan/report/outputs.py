@@ -39,7 +39,7 @@ def resolved_config(config) -> dict:
     }
 
 
-def provenance(config, started: float, workers: int) -> dict:
+def provenance(config, started: float, workers: int, resumed: int = 0) -> dict:
     from ..runner import python_environment
 
     return {
@@ -52,14 +52,18 @@ def provenance(config, started: float, workers: int) -> dict:
         "workers": workers,
         "started": time.strftime("%Y-%m-%dT%H:%M:%S%z", time.localtime(started)),
         "wall_s": round(time.time() - started, 3),
+        # rows taken from the checkpoint by --resume: their time is not in wall_s
+        "queries_resumed": resumed,
     }
 
 
-def write_outputs(config, out_dir: Path, summaries, rows, *, started: float, workers: int, plots: bool = True) -> None:
+def write_outputs(
+    config, out_dir: Path, summaries, rows, *, started: float, workers: int, plots: bool = True, resumed: int = 0
+) -> None:
     import yaml
 
     out_dir = Path(out_dir)
-    info = provenance(config, started, workers)
+    info = provenance(config, started, workers, resumed)
     plot_paths: dict[str, list[str]] = {}
     if plots:
         families = {cage.name: cage.family for cage in config.cages}
