@@ -114,7 +114,7 @@ class PairCageType:
         body = centred_object(obj.name, obj.shape, object_pose)
         frames = [object_pose @ label.frame for label in pair.labels]
         shapes = [(f"{self.kind.split('-')[side]}-effector{side + 1}", e.shape, e.offset) for side, e in enumerate(effectors)]
-        back_offs = [_touching_offset(body, frames[k], shapes[k][1], shapes[k][2]) for k in range(2)]
+        back_offs = [_touching_offset(body, frames[k], shapes[k][1], shapes[k][2], f"{path}.effectors[{k}]") for k in range(2)]
         # fold each back-off into its frame so that s = contact_separation touches on both sides
         frames = [frames[k] @ pose_matrix([0.0, 0.0, -back_offs[k]]) for k in range(2)]
         contact = float(pair.separation + sum(back_offs))
@@ -192,7 +192,7 @@ def _edge_edge_bound(shape, vertices, pair, troughs, back_offs) -> float | None:
     return trough_pair_caged_max(pair.separation, cos_angle, tuple(spans), troughs, heights)
 
 
-def _touching_offset(obj_body, frame, shape, offset) -> float:
+def _touching_offset(obj_body, frame, shape, offset, where: str = "effector") -> float:
     """Signed back-off along the frame's -z at which the effector just touches the object.
 
     Positive when the effector at its label penetrates the object (a cup
@@ -233,7 +233,8 @@ def _touching_offset(obj_body, frame, shape, offset) -> float:
         while not collides(low):
             high, low = low, low - step
             if low < -2.0 * scale:
-                log.warning("effector never touches the object when advanced along its axis; left at its label")
+                # a ring whose hole is wider than the object there: the object passes through it
+                log.warning("%s: never touches the object when advanced along its axis; left at its label", where)
                 return 0.0
     # collides(low) is True, collides(high) is False (for the advance, low < high as well)
     while abs(high - low) > resolution:
