@@ -46,6 +46,7 @@ class RobotWorld:
                     self.links.append((link, local, fcl.CollisionObject(geometry, fcl.Transform())))
                     spheres.append((local[:3, :3] @ centre + local[:3, 3], radius))
         self._link_centres = np.array([c for c, _ in spheres]).reshape(-1, 3)
+        self._link_locals = np.array([local for _, local, _ in self.links]).reshape(-1, 4, 4)
         self._link_radii = np.array([r for _, r in spheres])
         self.obstacles = []
         obstacle_spheres = []
@@ -78,12 +79,10 @@ class RobotWorld:
     def _place(self, q) -> np.ndarray:
         """Pose every link geometry; returns the world centres of their bounding spheres, (g, 3)."""
         poses = self.robot.forward(q)
-        centres = np.empty_like(self._link_centres)
-        for index, (link, local, obj) in enumerate(self.links):
-            pose = poses[link]
-            obj.setTransform(fcl_transform(pose @ local))
-            centres[index] = pose[:3, :3] @ self._link_centres[index] + pose[:3, 3]
-        return centres
+        links = np.array([poses[link] for link, _, _ in self.links]).reshape(-1, 4, 4)
+        for (_, _, obj), pose in zip(self.links, links @ self._link_locals):
+            obj.setTransform(fcl_transform(pose))
+        return np.einsum("gij,gj->gi", links[:, :3, :3], self._link_centres) + links[:, :3, 3]
 
     def colliding(self, q) -> list[tuple[str, str]]:
         """All colliding (link, body-or-link) pairs at ``q``."""

@@ -10,7 +10,9 @@ origin to its child joint, with a warning.
 
 from __future__ import annotations
 
+import functools
 import logging
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -97,12 +99,23 @@ class RobotModel:
     def forward(self, q) -> dict:
         """World pose of every link, dict name -> (4, 4) float."""
         q = np.asarray(q, dtype=np.float64)
-        values = dict(zip(self.actuated, q))
         poses = {self.root: self.base}
-        for joint in self.joints:
+        # On the planners' hot path: a joint moves only the 3x3 block or the
+        # translation of its frame, so no 4x4 motion matrix is built.
+        for joint, index in self._joint_indices:
             frame = poses[joint.parent] @ joint.origin
-            poses[joint.child] = frame @ _motion(joint, values.get(joint.name, 0.0))
+            if index >= 0 and joint.kind in ("revolute", "continuous"):
+                frame[:3, :3] = frame[:3, :3] @ _rotation_about(joint.axis, q[index])
+            elif index >= 0 and joint.kind == "prismatic":
+                frame[:3, 3] += frame[:3, :3] @ (joint.axis * q[index])
+            poses[joint.child] = frame
         return poses
+
+    @functools.cached_property
+    def _joint_indices(self) -> list:
+        """(joint, index in the configuration or -1), in tree order."""
+        position = {name: i for i, name in enumerate(self.actuated)}
+        return [(joint, position.get(joint.name, -1)) for joint in self.joints]
 
     def joint_frames(self, q) -> dict:
         """World frame of each joint (before its motion), dict name -> (4, 4)."""
@@ -151,7 +164,8 @@ class RobotModel:
 def _rotation_about(axis, angle) -> np.ndarray:
     """Rodrigues' rotation about a unit ``axis`` (URDF axes are unit vectors; normalised on load)."""
     x, y, z = axis
-    c, s, t = np.cos(angle), np.sin(angle), 1 - np.cos(angle)
+    c, s = math.cos(angle), math.sin(angle)
+    t = 1.0 - c
     return np.array(
         [
             [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
