@@ -87,13 +87,19 @@ def markdown(summaries, provenance: dict, plots: dict) -> str:
         "`escape_min` is the smallest separation with a *certified* escape. `caged_max` is the largest separation "
         "below it where no escape was found within the budget: evidence, not proof. `—` means the value does not exist.",
         "",
-        "| cage | object | type | units | contact_separation | caged_max | escape_min | monotone | queries | time_s |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    # the sufficient bound beside the empirical range, where any cage of the batch has one
+    bounded = any("analytic_caged_max" in s.analytic for s in summaries)
+    extra = " analytic_caged_max |" if bounded else ""
+    lines += [
+        "| cage | object | type | units | contact_separation | caged_max | escape_min | monotone | queries | time_s |" + extra,
+        "|---|---|---|---|---|---|---|---|---|---|" + ("---|" if bounded else ""),
     ]
     for s in summaries:
         lines.append(
             f"| {s.cage} | {s.object} | {s.type} | {s.units} | {_md(s.contact_separation)} | {_md(s.caged_max)} | "
             f"{_md(s.escape_min)} | {'yes' if s.monotone else 'no'} | {s.queries} | {s.time_s:.2f} |"
+            + (f" {_md(s.analytic.get('analytic_caged_max'))} |" if bounded else "")
         )
     for s in summaries:
         lines += [
