@@ -38,6 +38,10 @@ class PlannerSettings:
         Planners, cycled over trials (trial ``i`` uses ``names[i % len]``).
     time_limit : float
         Seconds of planning per query (certification retries included).
+    checks : int or None
+        Validity checks of planning per query, as well: a budget that gives
+        the same table on any machine, however loaded; ``time_limit`` then
+        only caps a slow machine. ``None``: the time limit alone.
     trials : int
         Seeded queries per separation.
     seed : int
@@ -52,6 +56,7 @@ class PlannerSettings:
 
     names: tuple = DEFAULT_PORTFOLIO
     time_limit: float = 1.0
+    checks: int | None = None
     trials: int = 3
     seed: int = 1
     resolution: float | None = None
@@ -390,7 +395,7 @@ def parse_body(problems: Problems, path: str, raw, index: int, *, moving: bool) 
 def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> PlannerSettings:
     if raw is None:
         return base
-    raw = problems.mapping(path, raw, ("name", "time_limit", "trials", "seed", "resolution", "probes"))
+    raw = problems.mapping(path, raw, ("name", "time_limit", "checks", "trials", "seed", "resolution", "probes"))
     if raw is None:
         return base
     names = base.names
@@ -408,6 +413,9 @@ def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> 
     time_limit = base.time_limit
     if "time_limit" in raw:
         time_limit = problems.number(_join(path, "time_limit"), raw["time_limit"], positive=True) or base.time_limit
+    checks = base.checks
+    if raw.get("checks") is not None:
+        checks = problems.integer(_join(path, "checks"), raw["checks"], minimum=1) or base.checks
     trials = base.trials
     if "trials" in raw:
         trials = problems.integer(_join(path, "trials"), raw["trials"], minimum=1) or base.trials
@@ -424,7 +432,13 @@ def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> 
         else:
             problems.add(_join(path, "probes"), f"must be true or false, got {_fmt(raw['probes'])}")
     return PlannerSettings(
-        names=names, time_limit=time_limit, trials=trials, seed=seed, resolution=resolution, probes=probes
+        names=names,
+        time_limit=time_limit,
+        checks=checks,
+        trials=trials,
+        seed=seed,
+        resolution=resolution,
+        probes=probes,
     )
 
 

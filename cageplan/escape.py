@@ -178,7 +178,9 @@ def to_state(si, values, length_scale: float):
     return state
 
 
-def plan_escape(problem: EscapeProblem, planner: str, time_limit: float, rng: np.random.Generator) -> PlanOutcome:
+def plan_escape(
+    problem: EscapeProblem, planner: str, time_limit: float, rng: np.random.Generator, max_checks: int | None = None
+) -> PlanOutcome:
     """Run one planner on an escape problem.
 
     Parameters
@@ -190,6 +192,9 @@ def plan_escape(problem: EscapeProblem, planner: str, time_limit: float, rng: np
         Seconds.
     rng : numpy.random.Generator
         Drives the goal sampler.
+    max_checks : int or None
+        Stop after this many validity checks as well. Unlike time, a check
+        budget gives the same answer on a loaded machine as on a quiet one.
 
     Returns
     -------
@@ -220,6 +225,9 @@ def plan_escape(problem: EscapeProblem, planner: str, time_limit: float, rng: np
     condition = ob.plannerOrTerminationCondition(
         ob.timedPlannerTerminationCondition(float(time_limit)), ob.exactSolnPlannerTerminationCondition(pdef)
     )
+    if max_checks is not None:
+        limit = int(max_checks)
+        condition = ob.plannerOrTerminationCondition(condition, ob.PlannerTerminationCondition(lambda: counter[0] >= limit))
     began = time.perf_counter()
     status = algorithm.solve(condition)
     elapsed = time.perf_counter() - began

@@ -43,6 +43,9 @@ class QuerySettings:
     planner : str
     time_limit : float
         Planning seconds in total, refinements included.
+    max_checks : int or None
+        Validity checks in total, refinements included (a budget that does not
+        depend on the machine's load); ``None`` for the time limit alone.
     seed : int
     resolution, contact, margin, clearance_floor : float or None
     probes : bool
@@ -51,6 +54,7 @@ class QuerySettings:
 
     planner: str = "RRTConnect"
     time_limit: float = 1.0
+    max_checks: int | None = None
     seed: int = 1
     resolution: float | None = None
     contact: float | None = None
@@ -259,9 +263,11 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
                 **common,
             )
         checks += probe.checks
+    probe_checks = checks  # the planners' budget counts their own checks only
     while attempts <= MAX_REFINEMENTS:
         remaining = settings.time_limit - plan_time
-        if remaining <= 0:
+        checks_left = None if settings.max_checks is None else settings.max_checks - (checks - probe_checks)
+        if remaining <= 0 or (checks_left is not None and checks_left <= 0):
             break
         problem = EscapeProblem(
             is_valid=world.is_free,
@@ -271,7 +277,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             goal_radius=goal_radius,
             resolution=resolution,
         )
-        outcome = plan_escape(problem, settings.planner, remaining, rng)
+        outcome = plan_escape(problem, settings.planner, remaining, rng, checks_left)
         attempts += 1
         checks += outcome.checks
         plan_time += outcome.time_s
@@ -302,7 +308,8 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         resolution /= REFINE_FACTOR
         common["resolution"] = resolution
     verdict = Verdict.UNCERTIFIED if tunnels else Verdict.NO_ESCAPE_FOUND
-    budget = f"{settings.planner}, {settings.time_limit:g} s, {checks} states checked"
+    limit = f"{settings.time_limit:g} s" + ("" if settings.max_checks is None else f" or {settings.max_checks} checks")
+    budget = f"{settings.planner}, {limit}, {checks} states checked"
     message = (
         f"{tunnels} planner path(s) failed certification; budget {budget}"
         if tunnels

@@ -69,6 +69,7 @@ def jobs_for(cage, separation: float) -> list[QueryJob]:
         settings = QuerySettings(
             planner=cage.planner.names[trial % len(cage.planner.names)],
             time_limit=cage.planner.time_limit,
+            max_checks=cage.planner.checks,
             seed=seed,
             resolution=cage.planner.resolution,
             contact=cage.tolerances.contact,

@@ -134,6 +134,7 @@ class CageSummary:
     soft_contact_max: float | None = None
     grasp_max: float | None = None
     soft_holds: dict = field(default_factory=dict)
+    max_checks: int | None = None
 
     def row(self) -> dict:
         """Flat row for ``summary.csv`` (DESIGN §8 columns first)."""
@@ -153,6 +154,7 @@ class CageSummary:
             "planners": "+".join(self.planners),
             "trials": self.trials,
             "time_limit": self.time_limit,
+            "checks": self.max_checks,
             "margin": self.margin,
             "contact_tolerance": self.contact_tolerance,
             "resolution": self.resolution,
@@ -217,6 +219,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         planners=tuple(cage.planner.names),
         trials=cage.planner.trials,
         time_limit=cage.planner.time_limit,
+        max_checks=cage.planner.checks,
         margin=max(margins) if margins else 0.0,
         contact_tolerance=max(contacts) if contacts else 0.0,
         resolution=min(resolutions) if resolutions else float("nan"),

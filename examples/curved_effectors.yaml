@@ -9,7 +9,7 @@
 # Pairs that do not exist on a hull (a box has no strict vertex-face or edge-edge pair: its
 # width pairs are face-face) are listed by `cageplan pairs`, not caged.
 units: m
-planner: {time_limit: 0.5, trials: 3, seed: 1}
+planner: {checks: 20000, time_limit: 10, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 definitions:   # free-form; holds YAML anchors
   - &ring ../effectors/torus_ring.yaml
   - &plate ../effectors/plate.yaml

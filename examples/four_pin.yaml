@@ -5,7 +5,7 @@
 # certified escape at any opening below analytic_caged_max. The analytic maps (width, caging
 # region, placements, attractive region) come from `cageplan fourpin`, see results/four_pin/.
 units: m
-planner: {time_limit: 1.0, trials: 3, seed: 1}
+planner: {checks: 60000, time_limit: 10, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 definitions:
   - &gripper ../effectors/four_pin_gripper.yaml
 objects:

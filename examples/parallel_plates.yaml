@@ -1,7 +1,7 @@
 # Two finite parallel plates never cage a sphere: it slides out between them.
 # s is the extra gap beyond the sphere's diameter (s = 0: touching both plates).
 units: mm
-planner: {time_limit: 1.0, trials: 3, seed: 1}
+planner: {checks: 100000, time_limit: 10, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 objects:
   ball: {primitive: {type: sphere, radius: 20}}
 cages:

@@ -4,7 +4,7 @@
 # Analytic answer: the sphere escapes iff that gap exceeds its 40 mm
 # diameter, i.e. iff s > 50 mm / sqrt(2) = 35.36 mm.
 units: mm
-planner: {time_limit: 1.0, trials: 2, seed: 1}
+planner: {checks: 150000, time_limit: 10, trials: 2, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 objects:
   ball: {primitive: {type: sphere, radius: 20}}
 cages:

@@ -3,7 +3,7 @@
 # Analytic expectation: a handle can slip out only once s exceeds the
 # vertical thickness of its band along some section (analytic_escape_lower).
 units: m
-planner: {time_limit: 2.0, trials: 3, seed: 1}
+planner: {checks: 150000, time_limit: 20, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 objects:
   scissors_open: {mesh: ../objects/scissors_open.stl}
   scissors_closed: {mesh: ../objects/scissors_closed.stl}

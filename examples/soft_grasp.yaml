@@ -7,7 +7,7 @@
 #   and wherever it moves inside the cage (sampled);
 # So s in [25, 27] mm is a caging-based grasp: the summary's grasp_max. Above it the ball sits loose.
 units: mm
-planner: {time_limit: 0.5, trials: 3, seed: 1}
+planner: {checks: 75000, time_limit: 10, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 objects:
   ball: {primitive: {type: sphere, radius: 20}}
 cages:

@@ -2,7 +2,7 @@
 # palm. s is the fingertip height above the table. Analytic answer: the ring
 # can slip out under the fingertip iff s exceeds the tube diameter, 16 mm.
 units: m
-planner: {name: [RRT, RRTConnect, KPIECE1], time_limit: 1.0, trials: 3, seed: 1}
+planner: {name: [RRT, RRTConnect, KPIECE1], checks: 115000, time_limit: 10, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 objects:
   ring: {primitive: {type: torus, major_radius: 0.04, minor_radius: 0.008}}
 cages:

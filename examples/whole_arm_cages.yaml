@@ -1,7 +1,7 @@
 # Cages for the whole-arm plans: a box on a vertex-vertex pair (two hemispherical cups) and a
 # tetrahedron on a vertex-face pair (cup + plate), placed in front of the two-arm robot.
 units: m
-planner: {time_limit: 0.5, trials: 3, seed: 1}
+planner: {checks: 25000, time_limit: 15, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
 definitions:
   - &cup ../effectors/hemispherical_cup.yaml
   - &plate ../effectors/plate.yaml

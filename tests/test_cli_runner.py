@@ -72,7 +72,8 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
 
     resolved = yaml.safe_load((out / "config.resolved.yaml").read_text())
     assert resolved["cages"][0]["planner"] == {
-        "names": ["RRT", "RRTConnect"], "time_limit": 1.5, "trials": 2, "seed": 5, "resolution": None, "probes": True
+        "names": ["RRT", "RRTConnect"], "time_limit": 1.5, "checks": None, "trials": 2, "seed": 5, "resolution": None,
+        "probes": True,
     }
 
 

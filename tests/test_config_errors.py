@@ -166,3 +166,8 @@ def test_object_penetrating_at_every_separation_is_a_config_error(write_config, 
 def test_probes_must_be_a_boolean(write_config):
     problems = problems_of(PINS.replace("trials: 1}", "trials: 1, probes: 'yes'}"), write_config)
     assert problems == ["planner.probes: must be true or false, got 'yes'"]
+
+
+def test_check_budget_must_be_a_positive_integer(write_config):
+    problems = problems_of(PINS.replace("trials: 1}", "trials: 1, checks: 0}"), write_config)
+    assert problems == ["planner.checks: must be >= 1, got 0"]

@@ -43,6 +43,39 @@ def test_closed_shell_gives_no_escape():
     assert len(outcome.path) == 0
 
 
+BUDGET_RUN = """
+import sys
+import numpy as np
+from cageplan.escape import EscapeProblem, plan_escape, seed_process
+
+def is_valid(position, quat):  # a closed shell around the start
+    return not 0.5 <= float(np.linalg.norm(position)) <= 0.6
+
+seed_process(1)  # OMPL's seed holds only before its first RNG: one fresh process per run
+start = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+problem = EscapeProblem(is_valid, start, 0.05, np.zeros(3), 0.8, 0.01)
+outcome = plan_escape(problem, sys.argv[1], float(sys.argv[2]), np.random.default_rng(1), 3000)
+print(outcome.status.name, outcome.checks)
+"""
+
+
+@pytest.mark.parametrize("planner", ["RRT", "RRTConnect", "KPIECE1"])
+def test_a_check_budget_gives_the_same_search_whatever_the_time_limit(planner):
+    # the budget, not the clock, ends a search that finds nothing: the same count on any machine, however loaded
+    import subprocess
+    import sys
+
+    answers = [
+        subprocess.run([sys.executable, "-c", BUDGET_RUN, planner, str(limit)], capture_output=True, text=True, check=True)
+        .stdout.split()
+        for limit in (0.5, 30.0)
+    ]
+    assert answers[0] == answers[1]
+    status, checks = answers[0]
+    assert status == "NOT_FOUND"
+    assert 3000 <= int(checks) <= 3200  # the planner stops after the motion that crosses the budget
+
+
 def test_motion_checks_are_spaced_by_the_resolution_as_a_length():
     seen = []
 

@@ -8,7 +8,7 @@ import platform
 import time
 from pathlib import Path
 
-from .plots import plot_cage
+from .plots import plot_cage, plot_overview
 from .setup_plots import setup_plot
 from .tables import write_summary
 
@@ -65,6 +65,7 @@ def write_outputs(
     out_dir = Path(out_dir)
     info = provenance(config, started, workers, resumed)
     plot_paths: dict[str, list[str]] = {}
+    overview = None
     if plots:
         families = {cage.name: cage.family for cage in config.cages}
         for summary in summaries:
@@ -75,6 +76,9 @@ def write_outputs(
             setup = Path("plots") / f"{summary.cage}-setup.png"
             if setup_plot(families[summary.cage], out_dir / setup) is not None:
                 plot_paths[summary.cage].append(setup.as_posix())
-    write_summary(out_dir, summaries, rows, info, plot_paths)
+        if len(summaries) > 1:
+            overview = (Path("plots") / "overview.png").as_posix()
+            plot_overview(summaries, out_dir / overview)
+    write_summary(out_dir, summaries, rows, info, plot_paths, overview)
     (out_dir / "config.resolved.yaml").write_text(yaml.safe_dump(resolved_config(config), sort_keys=False))
     (out_dir / "provenance.json").write_text(json.dumps(info, indent=2) + "\n")

@@ -1,4 +1,4 @@
-"""Per-cage plot: verdict and time to escape against separation."""
+"""Plots of a batch: per cage, verdict and time to escape against separation; for the batch, an overview of the escape distances."""
 
 from __future__ import annotations
 
@@ -48,6 +48,45 @@ def plot_cage(summary, rows: list[dict], path: Path) -> Path:
     axes.set_yscale("log")
     axes.set_title(f"{summary.cage} ({summary.object})")
     axes.grid(True, which="both", alpha=0.3)
+    axes.legend(fontsize=7, loc="best")
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)
+    plt.close(figure)
+    return path
+
+
+def plot_overview(summaries, path: Path) -> Path:
+    """Write a PNG: one row per cage, from its contact separation to ``caged_max``, then ``escape_min``.
+
+    The caged range (evidence within the budget) is a bar, the first certified
+    escape a red mark, and ``analytic_caged_max`` a black tick, so the
+    empirical range and the sufficient bound can be compared at a glance.
+    Cages without a contact separation start their bar at the smallest
+    separation that was queried.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(figsize=(7.2, 0.9 + 0.28 * len(summaries)), dpi=110)
+    labels = {"caged": "caged range (no escape found)", "escape": "escape_min", "bound": "analytic_caged_max"}
+    for row, summary in enumerate(summaries):
+        low = summary.contact_separation if summary.contact_separation is not None else min(summary.verdicts, default=None)
+        if summary.caged_max is not None and low is not None:
+            axes.plot([low, summary.caged_max], [row, row], color="tab:blue", lw=5, solid_capstyle="butt", label=labels.pop("caged", None))
+        if summary.escape_min is not None:
+            axes.plot(summary.escape_min, row, "o", color="tab:red", ms=5, label=labels.pop("escape", None))
+        bound = summary.analytic.get("analytic_caged_max")
+        if bound is not None:
+            axes.plot(bound, row, "|", color="k", ms=12, mew=2, label=labels.pop("bound", None))
+    axes.set_yticks(range(len(summaries)))
+    axes.set_yticklabels([summary.cage for summary in summaries], fontsize=7)
+    axes.invert_yaxis()
+    units = summaries[0].units if summaries else ""
+    axes.set_xlabel(f"separation s [{units}]")
+    axes.grid(True, axis="x", alpha=0.3)
     axes.legend(fontsize=7, loc="best")
     figure.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)

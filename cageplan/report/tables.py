@@ -60,19 +60,21 @@ def summary_document(summaries, provenance: dict) -> dict:
     }
 
 
-def write_summary(out_dir: Path, summaries, rows: list[dict], provenance: dict, plots: dict) -> None:
+def write_summary(out_dir: Path, summaries, rows: list[dict], provenance: dict, plots: dict, overview: str | None = None) -> None:
     """Write ``queries.csv``, ``summary.csv``, ``summary.json`` and ``summary.md``.
 
     Parameters
     ----------
     plots : dict
         cage name -> list of plot paths relative to ``out_dir``.
+    overview : str or None
+        The batch's overview plot, relative to ``out_dir``.
     """
     out_dir = Path(out_dir)
     write_csv(out_dir / "queries.csv", rows, QUERY_COLUMNS)
     write_csv(out_dir / "summary.csv", [s.row() for s in summaries])
     (out_dir / "summary.json").write_text(json.dumps(summary_document(summaries, provenance), indent=2) + "\n")
-    (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots))
+    (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots, overview))
 
 
 def _md(value) -> str:
@@ -80,7 +82,7 @@ def _md(value) -> str:
     return text if text else "—"
 
 
-def markdown(summaries, provenance: dict, plots: dict) -> str:
+def markdown(summaries, provenance: dict, plots: dict, overview: str | None = None) -> str:
     lines = [
         f"# Escape distances: {provenance.get('config', '')}",
         "",
@@ -101,13 +103,16 @@ def markdown(summaries, provenance: dict, plots: dict) -> str:
             f"{_md(s.escape_min)} | {'yes' if s.monotone else 'no'} | {s.queries} | {s.time_s:.2f} |"
             + (f" {_md(s.analytic.get('analytic_caged_max'))} |" if bounded else "")
         )
+    if overview:
+        lines += ["", f"![escape distances of every cage]({overview})"]
     for s in summaries:
         lines += [
             "",
             f"## {s.cage}",
             "",
             f"Budget per query: planners {', '.join(s.planners)} (cycled over {s.trials} trials), "
-            f"{s.time_limit:g} s each; search `{s.search}`; final resolution {s.resolution:.3g} {s.units}. "
+            + (f"{s.time_limit:g} s each" if s.max_checks is None else f"{s.max_checks} validity checks each (capped at {s.time_limit:g} s)")
+            + f"; search `{s.search}`; final resolution {s.resolution:.3g} {s.units}. "
             f"Contact tolerance δ = {s.contact_tolerance:.3g} {s.units}: escapes are certified for the object eroded "
             f"by δ, so they may pass gaps up to 2δ narrower than the object; planning margin ε = {s.margin:.3g} {s.units}.",
         ]
