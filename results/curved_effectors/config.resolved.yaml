@@ -3,7 +3,8 @@ units: m
 raw:
   units: m
   planner:
-    time_limit: 0.5
+    checks: 20000
+    time_limit: 10
     trials: 3
     seed: 1
   definitions:
@@ -506,7 +507,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -515,7 +517,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1ab640ef1a33da00
+  config_hash: 873a67d97a78388c
 - name: tetrahedron-vv-1mm
   type: vertex-vertex
   object: tetrahedron
@@ -536,7 +538,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -545,7 +548,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f24169a1b411c734
+  config_hash: 4163d987e925a5eb
 - name: tetrahedron-vf-1cm
   type: vertex-face
   object: tetrahedron
@@ -566,7 +569,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -575,7 +579,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 889a6110b22dd336
+  config_hash: cab31aefa3b227ea
 - name: tetrahedron-vf-1mm
   type: vertex-face
   object: tetrahedron
@@ -596,7 +600,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -605,7 +610,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1e55e58c80bfe598
+  config_hash: aa5bd3c6c8e9380c
 - name: tetrahedron-ee-1cm
   type: edge-edge
   object: tetrahedron
@@ -626,7 +631,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -635,7 +641,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 137c263b93faf4f4
+  config_hash: 751b2a4c3de0da26
 - name: tetrahedron-ee-1mm
   type: edge-edge
   object: tetrahedron
@@ -656,7 +662,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -665,7 +672,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3642ebb704b4103b
+  config_hash: dc485875b6821019
 - name: box-vv-1cm
   type: vertex-vertex
   object: box
@@ -686,7 +693,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -695,7 +703,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 74f024f2300ef7e9
+  config_hash: b97042912f0296d7
 - name: box-vv-1mm
   type: vertex-vertex
   object: box
@@ -716,7 +724,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -725,7 +734,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 93f58c85c3721b65
+  config_hash: a0379097c4678a20
 - name: cone-vv-1cm
   type: vertex-vertex
   object: cone
@@ -746,7 +755,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -755,7 +765,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: ab1cf599422c445b
+  config_hash: 48f77b5260c77ac3
 - name: cone-vv-1mm
   type: vertex-vertex
   object: cone
@@ -776,7 +786,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -785,7 +796,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 336914c6c3544e83
+  config_hash: fe232220b1aa850f
 - name: cone-vf-1cm
   type: vertex-face
   object: cone
@@ -806,7 +817,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -815,7 +827,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c94912e4e34448ff
+  config_hash: f0543b1c8d15391f
 - name: cone-vf-1mm
   type: vertex-face
   object: cone
@@ -836,7 +848,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -845,7 +858,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 48b7aa512838ae34
+  config_hash: 742a6f6fcf7c7336
 - name: cone_like-vv-1cm
   type: vertex-vertex
   object: cone_like
@@ -866,7 +879,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -875,7 +889,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 14b4605d12a67e31
+  config_hash: 255bd84c17a29a21
 - name: cone_like-vv-1mm
   type: vertex-vertex
   object: cone_like
@@ -896,7 +910,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -905,7 +920,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: de8cfe6686b0bcd8
+  config_hash: 4d0e1a99af833ee8
 - name: cone_like-vf-1cm
   type: vertex-face
   object: cone_like
@@ -926,7 +941,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -935,7 +951,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b2e20cd22f1bb5e2
+  config_hash: 826a9d09d5dee6b6
 - name: cone_like-vf-1mm
   type: vertex-face
   object: cone_like
@@ -956,7 +972,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -965,7 +982,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d0acddc6e836d8e9
+  config_hash: 509f3ccbc345e56f
 - name: cone_like-ee-1cm
   type: edge-edge
   object: cone_like
@@ -986,7 +1003,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -995,7 +1013,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6aebe5588b485230
+  config_hash: 57e345049078076f
 - name: cone_like-ee-1mm
   type: edge-edge
   object: cone_like
@@ -1016,7 +1034,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1025,7 +1044,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 366d96aff415779b
+  config_hash: 27974dcbc7addce1
 - name: spindle-vv-1cm
   type: vertex-vertex
   object: spindle
@@ -1046,7 +1065,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1055,7 +1075,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8b6b823cbd130d0b
+  config_hash: 294342840e232445
 - name: spindle-vv-1mm
   type: vertex-vertex
   object: spindle
@@ -1076,7 +1096,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1085,7 +1106,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 21c3745013c30801
+  config_hash: aa639f2301112298
 - name: rock-vv-1cm
   type: vertex-vertex
   object: rock
@@ -1106,7 +1127,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1115,7 +1137,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 9cd7c6c8be81f6d0
+  config_hash: 2aa3c6fc77abf630
 - name: rock-vv-1mm
   type: vertex-vertex
   object: rock
@@ -1136,7 +1158,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1145,7 +1168,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4c4859575af4f7f5
+  config_hash: 0eada6de77363875
 - name: rock-vf-1cm
   type: vertex-face
   object: rock
@@ -1166,7 +1189,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1175,7 +1199,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: dbfd305cf3263acf
+  config_hash: 80440315bf4c467f
 - name: rock-vf-1mm
   type: vertex-face
   object: rock
@@ -1196,7 +1220,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1205,7 +1230,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 35f6d0cbe7431b87
+  config_hash: d220af6cfad9ea9c
 - name: rock-ee-1cm
   type: edge-edge
   object: rock
@@ -1226,7 +1251,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1235,7 +1261,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6c92ced3fa914593
+  config_hash: b8f7d8b87db7ecc9
 - name: rock-ee-1mm
   type: edge-edge
   object: rock
@@ -1256,7 +1282,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1265,7 +1292,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d0de7d130d3d2b2f
+  config_hash: 45839a46762aa381
 - name: pyramid-vv-1cm
   type: vertex-vertex
   object: pyramid
@@ -1286,7 +1313,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1295,7 +1323,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8016261c65cd8f56
+  config_hash: 739280a696fe08e4
 - name: pyramid-vv-1mm
   type: vertex-vertex
   object: pyramid
@@ -1316,7 +1344,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1325,7 +1354,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: fc653b9704f2aaf3
+  config_hash: 7cb950c636d98998
 - name: pyramid-vf-1cm
   type: vertex-face
   object: pyramid
@@ -1346,7 +1375,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1355,7 +1385,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d072f66b3c7fa9ea
+  config_hash: 731d0cf439eeb44f
 - name: pyramid-vf-1mm
   type: vertex-face
   object: pyramid
@@ -1376,7 +1406,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1385,7 +1416,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3e8a14141386d2cd
+  config_hash: 3b2923cd3ffc6510
 - name: spindle-vv-cups-1cm
   type: vertex-vertex
   object: spindle
@@ -1406,7 +1437,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1415,7 +1447,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 508120d6f572470a
+  config_hash: 4ebf96cd08cdc17f
 - name: cone-vf-cup-1cm
   type: vertex-face
   object: cone
@@ -1436,7 +1468,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1445,7 +1478,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: ea20845c952ced46
+  config_hash: 875b503db97b0793
 - name: spindle-vv-cups-1mm
   type: vertex-vertex
   object: spindle
@@ -1466,7 +1499,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1475,7 +1509,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5f944a3597c69ba8
+  config_hash: 2329cef29cd7878d
 - name: cone-vf-cup-1mm
   type: vertex-face
   object: cone
@@ -1496,7 +1530,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1505,7 +1540,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: cda57f77ab1bc682
+  config_hash: 23cfef9708a71c2e
 - name: pyramid-vf-cup-1cm
   type: vertex-face
   object: pyramid
@@ -1526,7 +1561,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1535,7 +1571,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e7df492b80ab82c3
+  config_hash: bb363357db855fcf
 - name: pyramid-vf-cup-1mm
   type: vertex-face
   object: pyramid
@@ -1556,7 +1592,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1565,7 +1602,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 227ebcf753a26443
+  config_hash: fd68ea5ae5bbc1f7
 - name: tetrahedron-ee-long-1cm
   type: edge-edge
   object: tetrahedron
@@ -1586,7 +1623,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1595,7 +1633,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 11b5d0ce24f066c0
+  config_hash: c961b55aeea05949
 - name: tetrahedron-ee-long-1mm
   type: edge-edge
   object: tetrahedron
@@ -1616,7 +1654,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 20000
     trials: 3
     seed: 1
     resolution: null
@@ -1625,4 +1664,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c287aca898d1c29f
+  config_hash: 1b10ef04aa586900

@@ -3,7 +3,8 @@ units: m
 raw:
   units: m
   planner:
-    time_limit: 1.0
+    checks: 60000
+    time_limit: 10
     trials: 3
     seed: 1
   definitions:
@@ -197,7 +198,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -206,7 +208,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c6640c553d17a716
+  config_hash: bd90145e35ed38d7
 - name: hex_nut-roll20
   type: four-pin
   object: hex_nut
@@ -225,7 +227,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -234,7 +237,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e2b9da7cd7c3646c
+  config_hash: 862d58f97f72e796
 - name: block-roll0
   type: four-pin
   object: block
@@ -253,7 +256,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -262,7 +266,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 900bef5bf3f33e79
+  config_hash: 4b464bd6f41fbc6f
 - name: block-roll20
   type: four-pin
   object: block
@@ -281,7 +285,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -290,7 +295,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0310fa0f7efaa4fd
+  config_hash: bdc437bc26c81b3b
 - name: gear-roll0
   type: four-pin
   object: gear
@@ -309,7 +314,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -318,7 +324,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a46eb75e7b969752
+  config_hash: 6b1a0b9bbf2189cf
 - name: gear-roll20
   type: four-pin
   object: gear
@@ -337,7 +343,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -346,7 +353,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8c6a991d52b042c5
+  config_hash: b57a01cd7b22030c
 - name: bracket-roll0
   type: four-pin
   object: bracket
@@ -365,7 +372,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -374,7 +382,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 03c24f3f55a559f4
+  config_hash: cffc7b04d11400ca
 - name: bracket-roll20
   type: four-pin
   object: bracket
@@ -393,7 +401,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -402,7 +411,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 9c5b983ad0ef6e67
+  config_hash: 6444bfe527adef5f
 - name: piston-roll0
   type: four-pin
   object: piston
@@ -421,7 +430,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 60000
     trials: 3
     seed: 1
     resolution: null
@@ -430,4 +440,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c989e51be539d362
+  config_hash: fa2fc5de602793d6

@@ -3,7 +3,8 @@ units: mm
 raw:
   units: mm
   planner:
-    time_limit: 1.0
+    checks: 100000
+    time_limit: 10
     trials: 3
     seed: 1
   objects:
@@ -71,7 +72,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 100000
     trials: 3
     seed: 1
     resolution: null
@@ -80,4 +82,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 317aa7933daeb928
+  config_hash: 061abbf5973c71a1

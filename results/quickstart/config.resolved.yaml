@@ -3,7 +3,8 @@ units: mm
 raw:
   units: mm
   planner:
-    time_limit: 1.0
+    checks: 150000
+    time_limit: 10
     trials: 2
     seed: 1
   objects:
@@ -132,7 +133,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 150000
     trials: 2
     seed: 1
     resolution: null
@@ -141,4 +143,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 71a6e2901b69715f
+  config_hash: d7ba881d999951a5

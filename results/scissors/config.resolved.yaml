@@ -3,7 +3,8 @@ units: m
 raw:
   units: m
   planner:
-    time_limit: 2.0
+    checks: 150000
+    time_limit: 20
     trials: 3
     seed: 1
   objects:
@@ -80,7 +81,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 2.0
+    time_limit: 20.0
+    checks: 150000
     trials: 3
     seed: 1
     resolution: null
@@ -89,7 +91,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 65309e3cc9cecc99
+  config_hash: 3269ef56d9f5ff41
 - name: parametric-closed-2-fingers
   type: ring
   object: scissors_closed
@@ -111,7 +113,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 2.0
+    time_limit: 20.0
+    checks: 150000
     trials: 3
     seed: 1
     resolution: null
@@ -120,7 +123,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c7a5ca94f1e68407
+  config_hash: 2eacc101b2fb10a2
 - name: ycb-scan-1-finger
   type: ring
   object: ycb_scissors
@@ -144,7 +147,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 2.0
+    time_limit: 20.0
+    checks: 150000
     trials: 3
     seed: 1
     resolution: null
@@ -153,7 +157,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1859ae0e227af3ce
+  config_hash: 4b787d1af4c5bcac
 - name: ycb-scan-2-fingers
   type: ring
   object: ycb_scissors
@@ -177,7 +181,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 2.0
+    time_limit: 20.0
+    checks: 150000
     trials: 3
     seed: 1
     resolution: null
@@ -186,7 +191,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0b9ff4c75de5cb85
+  config_hash: 2bc33cd63dffe43a
 - name: parametric-open-closing
   type: ring
   object: scissors_open
@@ -204,7 +209,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 2.0
+    time_limit: 20.0
+    checks: 150000
     trials: 3
     seed: 1
     resolution: null
@@ -213,4 +219,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e9676a9bd98cdea8
+  config_hash: 48bab9a16648c5f0

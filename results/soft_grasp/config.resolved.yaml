@@ -3,7 +3,8 @@ units: mm
 raw:
   units: mm
   planner:
-    time_limit: 0.5
+    checks: 75000
+    time_limit: 10
     trials: 3
     seed: 1
   objects:
@@ -147,7 +148,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 10.0
+    checks: 75000
     trials: 3
     seed: 1
     resolution: null
@@ -156,4 +158,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: eafff9de3411fb22
+  config_hash: f4cd85150a4477ca

@@ -7,7 +7,8 @@ raw:
     - RRT
     - RRTConnect
     - KPIECE1
-    time_limit: 1.0
+    checks: 115000
+    time_limit: 10
     trials: 3
     seed: 1
   objects:
@@ -151,7 +152,8 @@ cages:
     - RRT
     - RRTConnect
     - KPIECE1
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 115000
     trials: 3
     seed: 1
     resolution: null
@@ -160,7 +162,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: ab372bff083d948a
+  config_hash: 0cfb2a795e022202
 - name: ring-under-fingertip-bisect
   type: custom
   object: ring
@@ -181,7 +183,8 @@ cages:
     - RRT
     - RRTConnect
     - KPIECE1
-    time_limit: 1.0
+    time_limit: 10.0
+    checks: 115000
     trials: 3
     seed: 1
     resolution: null
@@ -190,4 +193,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b9455304a42f4103
+  config_hash: 5fe21f200d4c8f63

@@ -3,7 +3,8 @@ units: m
 raw:
   units: m
   planner:
-    time_limit: 0.5
+    checks: 25000
+    time_limit: 15
     trials: 3
     seed: 1
   definitions:
@@ -83,7 +84,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 15.0
+    checks: 25000
     trials: 3
     seed: 1
     resolution: null
@@ -92,7 +94,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: cd51e27536683297
+  config_hash: 6b60a9b93328360c
 - name: tetrahedron-vf-cup-plate
   type: vertex-face
   object: tetrahedron
@@ -116,7 +118,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 0.5
+    time_limit: 15.0
+    checks: 25000
     trials: 3
     seed: 1
     resolution: null
@@ -125,4 +128,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b96b24c9b6b8a9b8
+  config_hash: 1caa51be5fd2b649
