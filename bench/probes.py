@@ -5,7 +5,8 @@ object once ``s > contact + R`` (95.7 mm). At 100 mm that escape is a
 narrow passage: the lift must land in a window about 4 mm tall. The figures:
 
 - at 100 mm, how many of 3 seeds each planner escapes in 5 s, and whether the probes escape, with their time;
-- on the caged side (80 mm), what the probes cost, as a ratio to the 0.5 s planning budget of the example;
+- on the caged side (80 mm), what the probes cost, as a ratio to RRT's planning time under the example's
+  budget (20000 checks) in the same query;
 - the cube that must turn 45 degrees between pins (``bench/planner_portfolio.py``'s cube45, which no
   planner solved in 3 x 5 s): whether the turn probes escape, and their time.
 """
@@ -33,9 +34,12 @@ def main() -> None:
     probed = run_query(narrow, QuerySettings(planner="RRT", time_limit=5.0, seed=1, probes=True))
     figures["probes_escaped"] = probed.found_by is Finder.PROBE
     figures["probes_time_s"] = round(probed.probe_time_s, 4)
-    caged = run_query(family.scene(0.080), QuerySettings(planner="RRT", time_limit=0.5, seed=1, probes=True))
+    caged = run_query(
+        family.scene(0.080), QuerySettings(planner="RRT", time_limit=10.0, max_checks=20000, seed=1, probes=True)
+    )
     figures["caged_probe_time_s"] = round(caged.probe_time_s, 4)
-    figures["caged_probe_time_vs_budget"] = round(caged.probe_time_s / 0.5, 3)
+    figures["caged_plan_time_s"] = round(caged.plan_time_s, 4)
+    figures["caged_probe_vs_plan"] = round(caged.probe_time_s / caged.plan_time_s, 3)
     cube = run_query(scenes.cube_among_pins(0.0024), QuerySettings(planner="RRT", time_limit=0.5, seed=1, probes=True))
     figures["cube45_probes_escaped"] = cube.found_by is Finder.PROBE
     figures["cube45_probe_time_s"] = round(cube.probe_time_s, 4)
