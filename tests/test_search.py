@@ -112,3 +112,14 @@ def test_report_explains_an_escape_just_below_the_analytic_bound():
         "`escape_min` is 1e-06 m below `analytic_caged_max`: the escape is certified for the object eroded by "
         "δ = 2e-05 m, which narrows it by 2δ." in text
     )
+
+
+def test_overview_plot_of_a_batch(tmp_path):
+    from cageplan.report.plots import plot_overview
+    from cageplan.report.tables import markdown
+
+    rows = rows_for({0.0199: [Verdict.NO_ESCAPE_FOUND], 0.03: [Verdict.ESCAPED]})
+    summaries = [summarize(fake_cage(), "m", rows), summarize(fake_cage("bisect"), "m", rows)]
+    path = plot_overview(summaries, tmp_path / "plots" / "overview.png")
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "![escape distances of every cage](plots/overview.png)" in markdown(summaries, {}, {}, "plots/overview.png")

@@ -48,12 +48,7 @@ def plot_cage(summary, rows: list[dict], path: Path) -> Path:
     axes.set_yscale("log")
     axes.set_title(f"{summary.cage} ({summary.object})")
     axes.grid(True, which="both", alpha=0.3)
-    axes.legend(fontsize=7, loc="best")
-    figure.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path)
-    plt.close(figure)
-    return path
+    return _save(figure, axes, path)
 
 
 def plot_overview(summaries, path: Path) -> Path:
@@ -87,6 +82,13 @@ def plot_overview(summaries, path: Path) -> Path:
     units = summaries[0].units if summaries else ""
     axes.set_xlabel(f"separation s [{units}]")
     axes.grid(True, axis="x", alpha=0.3)
+    return _save(figure, axes, path)
+
+
+def _save(figure, axes, path: Path) -> Path:
+    """Legend, layout, PNG, and the figure closed (a batch draws many)."""
+    import matplotlib.pyplot as plt
+
     axes.legend(fontsize=7, loc="best")
     figure.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
