@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .scene import Body, Scene
+from .scene import Scene
 
 log = logging.getLogger(__name__)
 
@@ -87,11 +87,11 @@ def soft_compressions(scene: Scene) -> dict[str, float]:
         ``t - d`` for every effector with a soft layer ``t > 0``: positive when
         the layer presses on the object, ``<= 0`` when it does not reach it.
     """
-    return {
-        body.name: float(body.soft_layer - _distance(scene.object, body))
-        for body in scene.effectors
-        if body.soft_layer > 0
-    }
+    from .geometry.transforms import matrix_to_quat
+
+    pose = scene.object.pose
+    position, quat = pose[:3, 3], matrix_to_quat(pose[:3, :3])
+    return {name: float(t - max(0.0, world.clearance(position, quat))) for name, world, t in _soft_worlds(scene)}
 
 
 def soft_contact_max(family, start: float = 0.0) -> float | None:
@@ -195,12 +195,8 @@ def soft_hold(scene: Scene, settings, seed: int, samples: int = HOLD_SAMPLES) ->
             nodes[count] = new
             count += 1
     nodes = nodes[:count]
-    soft_worlds = [
-        (CollisionWorld(Scene(scene.object, (body,), ()), contact=0.0), body.soft_layer)
-        for body in scene.effectors
-        if body.soft_layer > 0
-    ]
-    loose = [n for n in nodes if all(w.clearance(*_split(n)) >= t for w, t in soft_worlds)]
+    soft_worlds = _soft_worlds(scene)
+    loose = [n for n in nodes if all(w.clearance(*_split(n)) >= t for _, w, t in soft_worlds)]
     return SoftHold(len(nodes), len(loose), loose[0] if loose else np.zeros(0))
 
 
@@ -208,10 +204,15 @@ def _split(state):
     return state[:3], state[3:]
 
 
-def _distance(obj: Body, core: Body) -> float:
-    """Distance between the object at its start pose and a rigid core (0 when they touch or overlap)."""
-    from .geometry.transforms import matrix_to_quat
+def _soft_worlds(scene: Scene) -> list:
+    """(name, world of the object and that rigid core alone, layer thickness) for each soft effector.
+
+    A world's clearance is the distance from the object to the core: 0 when they touch or overlap.
+    """
     from .world import CollisionWorld
 
-    world = CollisionWorld(Scene(obj, (core,), ()), contact=0.0)
-    return max(0.0, world.clearance(obj.pose[:3, 3], matrix_to_quat(obj.pose[:3, :3])))
+    return [
+        (body.name, CollisionWorld(Scene(scene.object, (body,), ()), contact=0.0), body.soft_layer)
+        for body in scene.effectors
+        if body.soft_layer > 0
+    ]

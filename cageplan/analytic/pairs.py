@@ -206,7 +206,7 @@ def trough_pair_caged_max(
             segments = [
                 _in_trough(span, trough, fraction) for span, trough, fraction in zip(spans, troughs, (fraction_a, fraction_b))
             ]
-            bound = _segment_bound(length, cos_angle, sin_angle, segments, troughs)
+            bound = _segment_bound(length, cos_angle, segments, troughs)
             if bound is None:
                 continue
             reach = [start_heights[k] + 0.5 * (bound - contact) for k in range(2)]
@@ -223,7 +223,7 @@ def _in_trough(span: EdgeSpan, trough: Trough, fraction: float) -> tuple[float, 
     return -fraction * min(span.back, half), fraction * min(span.ahead, half)
 
 
-def _segment_bound(length, cos_angle, sin_angle, segments, troughs) -> float | None:
+def _segment_bound(length, cos_angle, segments, troughs) -> float | None:
     lean = orientation_lean(length, cos_angle, segments, troughs)
     if lean is None or segments_reach_ends(length, cos_angle, segments, troughs, lean):
         return None
