@@ -13,9 +13,39 @@ import sys
 import time
 from pathlib import Path
 
+from .limits import DEFAULT_LIMITS
+
 EXIT_OK, EXIT_FAILURE, EXIT_CONFIG = 0, 1, 2
 
 log = logging.getLogger("cageplan")
+
+
+class Interrupted(BaseException):
+    """SIGINT or SIGTERM arrived: stop the workers, keep the finished rows."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _finite_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+    if value != value or value in (float("inf"), float("-inf")):
+        raise argparse.ArgumentTypeError(f"must be a finite number, got {text!r}")
+    return value
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {text!r}")
+    return value
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -35,21 +65,29 @@ def _parser() -> argparse.ArgumentParser:
         help="run the queries on a dask.distributed cluster, e.g. tcp://10.0.0.5:8786 (the 'distributed' extra)",
     )
     verify.add_argument("--resume", action="store_true", help="skip queries already in queries.jsonl")
+    verify.add_argument("--overwrite", action="store_true", help="start again: empty an existing queries.jsonl")
+    verify.add_argument(
+        "--max-queries",
+        type=_positive_int,
+        default=None,
+        metavar="N",
+        help=f"refuse batches of more than N queries (default {DEFAULT_LIMITS.queries})",
+    )
     verify.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     verify.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
     pairs = sub.add_parser("pairs", help="list the antipodal element pairs of a mesh's convex hull")
     pairs.add_argument("mesh", type=Path, help="mesh file (STL, OBJ, PLY, ...)")
-    pairs.add_argument("--scale", type=float, default=1.0, help="uniform scale applied to the mesh")
+    pairs.add_argument("--scale", type=_finite_float, default=1.0, help="uniform scale applied to the mesh")
     pairs.add_argument("--kind", choices=["vertex-vertex", "vertex-face", "edge-edge", "edge-face", "face-face"], help="only this kind")
     pairs.add_argument("--json", action="store_true", help="JSON with contact frames instead of a table")
     pairs.add_argument("-v", "--verbose", action="count", default=0)
 
     holes = sub.add_parser("holes", help="through-holes of an object in a top-view picture (and the handle pair)")
     holes.add_argument("image", type=Path, help="top-view image (PNG, JPEG, ...)")
-    holes.add_argument("--pixels-per-metre", type=float, required=True, help="camera scale")
-    holes.add_argument("--origin", type=float, nargs=2, default=(0.0, 0.0), metavar=("X", "Y"),
+    holes.add_argument("--pixels-per-metre", type=_finite_float, required=True, help="camera scale")
+    holes.add_argument("--origin", type=_finite_float, nargs=2, default=(0.0, 0.0), metavar=("X", "Y"),
                        help="table point (m) at the image's top-left corner")
-    holes.add_argument("--min-area", type=float, default=1e-6, help="smallest hole area reported (m^2)")
+    holes.add_argument("--min-area", type=_finite_float, default=1e-6, help="smallest hole area reported (m^2)")
     holes.add_argument("-v", "--verbose", action="count", default=0)
 
     plan = sub.add_parser("plan", help="plan the arm's approach-and-squeeze trajectory for a verified cage")
@@ -66,16 +104,16 @@ def _parser() -> argparse.ArgumentParser:
     ):
         command = fourpin_sub.add_parser(name, help=text)
         command.add_argument("mesh", type=Path, help="workpiece mesh, lying on the table (z up)")
-        command.add_argument("--scale", type=float, default=1.0)
+        command.add_argument("--scale", type=_finite_float, default=1.0)
         command.add_argument("--out", type=Path, default=None, help="output folder (default results/fourpin/<mesh stem>/)")
-        command.add_argument("--tilt", type=float, default=30.0, help="roll and pitch range +-TILT degrees")
-        command.add_argument("--steps", type=int, default=50, help="grid cells per angle (the paper: 50)")
+        command.add_argument("--tilt", type=_finite_float, default=30.0, help="roll and pitch range +-TILT degrees")
+        command.add_argument("--steps", type=_positive_int, default=50, help="grid cells per angle (the paper: 50)")
         if name != "width":
-            command.add_argument("--opening", type=float, required=True, help="opening a between pins 1 and 3")
-            command.add_argument("--ratio", type=float, default=1.0, help="b / a (pins 2-4 over pins 1-3)")
-            command.add_argument("--pin-radius", type=float, default=0.003)
-            command.add_argument("--yaws", type=int, default=20, help="gripper yaws of the placement grid (paper: 20)")
-            command.add_argument("--offsets", type=int, default=20, help="gripper offsets of the placement grid (paper: 20)")
+            command.add_argument("--opening", type=_finite_float, required=True, help="opening a between pins 1 and 3")
+            command.add_argument("--ratio", type=_finite_float, default=1.0, help="b / a (pins 2-4 over pins 1-3)")
+            command.add_argument("--pin-radius", type=_finite_float, default=0.003)
+            command.add_argument("--yaws", type=_positive_int, default=20, help="gripper yaws of the placement grid (paper: 20)")
+            command.add_argument("--offsets", type=_positive_int, default=20, help="gripper offsets of the placement grid (paper: 20)")
         command.add_argument("-v", "--verbose", action="count", default=0)
     return parser
 
@@ -89,13 +127,17 @@ def _setup_logging(verbosity: int) -> None:
 def main(argv=None) -> int:
     """Entry point; returns the exit code instead of exiting (testable)."""
     parser = _parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse has printed the usage error (or the help)
+        return int(exc.code or 0)
     if args.command is None:
         parser.print_help()
         return EXIT_CONFIG
     _setup_logging(getattr(args, "verbose", 0))
     from .errors import CageplanError, ConfigError
 
+    previous = _install_signal_handlers()
     try:
         if args.command == "verify":
             return verify(args)
@@ -122,9 +164,13 @@ def main(argv=None) -> int:
     except CageplanError as exc:
         sys.stderr.write(f"error: {exc}\n")
         return EXIT_FAILURE
-    except KeyboardInterrupt:
-        sys.stderr.write("\ninterrupted: finished rows are saved; rerun with --resume to continue\n")
-        return EXIT_FAILURE
+    except (KeyboardInterrupt, Interrupted) as exc:
+        import signal
+
+        signum = exc.signum if isinstance(exc, Interrupted) else signal.SIGINT
+        name = signal.Signals(signum).name
+        sys.stderr.write(f"\ninterrupted ({name}): finished rows are saved; rerun with --resume to continue\n")
+        return 128 + int(signum)
     except Exception as exc:  # a bug, not a user mistake: say so, keep what was saved
         log.debug("internal failure", exc_info=True)
         sys.stderr.write(
@@ -132,7 +178,34 @@ def main(argv=None) -> int:
             "-vv shows the traceback\n"
         )
         return EXIT_FAILURE
+    finally:
+        _restore_signal_handlers(previous)
     return EXIT_FAILURE
+
+
+def _install_signal_handlers() -> dict:
+    """SIGTERM behaves like SIGINT: the batch stops at once and keeps its finished rows.
+
+    Only the main thread can take signals; elsewhere (a test calling ``main``
+    from a thread) the handlers stay as they are.
+    """
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+
+    def stop(signum, frame):
+        raise Interrupted(signum)
+
+    return {signal.SIGTERM: signal.signal(signal.SIGTERM, stop)}
+
+
+def _restore_signal_handlers(previous: dict) -> None:
+    import signal
+
+    for signum, handler in previous.items():
+        signal.signal(signum, handler)
 
 
 def verify(args) -> int:
@@ -142,10 +215,6 @@ def verify(args) -> int:
     from .report.outputs import write_outputs
     from .runner import Runner, default_workers
 
-    config = load_config(args.config)
-    problems = preflight_problems(config)
-    if problems:
-        raise ConfigError(problems, source=str(args.config))
     if args.workers is not None and args.workers < 1:
         raise ConfigError([f"--workers: must be >= 1, got {args.workers}"], source="command line")
     if args.workers is not None and args.scheduler:
@@ -153,10 +222,25 @@ def verify(args) -> int:
             [f"--workers: not used with --scheduler (the cluster's workers run the queries), got {args.workers}"],
             source="command line",
         )
+    if args.resume and args.overwrite:
+        raise ConfigError(["--overwrite: not used with --resume (one keeps the rows, the other empties them)"], source="command line")
+    config = load_config(args.config)
+    problems = preflight_problems(config)
+    if problems:
+        raise ConfigError(problems, source=str(args.config))
     out_dir = args.out or Path("results") / args.config.stem
     workers = args.workers or default_workers()
     started = time.time()
-    runner = Runner(config, out_dir, workers=workers, resume=args.resume, progress=sys.stderr, scheduler=args.scheduler)
+    runner = Runner(
+        config,
+        out_dir,
+        workers=workers,
+        resume=args.resume,
+        progress=sys.stderr,
+        scheduler=args.scheduler,
+        overwrite=args.overwrite,
+        max_queries=args.max_queries or DEFAULT_LIMITS.queries,
+    )
     summaries, rows = runner.run()
     write_outputs(
         config,

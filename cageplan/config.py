@@ -7,15 +7,18 @@ the bad value and what was expected; :func:`load_config` raises one
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import hashlib
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from .errors import ConfigError, GeometryError
+from .limits import DEFAULT_LIMITS, SEED_RANGE, Limits
 from .geometry.shapes import PRIMITIVE_PARAMS, Shape
 from .geometry.transforms import pose_matrix, quat_to_matrix, rpy_to_matrix
 from .planners import DEFAULT_PORTFOLIO, check_planner_name
@@ -84,12 +87,15 @@ class ObjectSpec:
         ``"mesh"`` or ``"convex"``.
     notes : tuple of str
         Mesh-check warnings and decomposition error, for reports.
+    files : dict of str to str
+        The files read to build it (resolved path -> sha256 of the bytes).
     """
 
     name: str
     shape: Shape
     collision: str = "mesh"
     notes: tuple = ()
+    files: dict = field(default_factory=dict)  #: files read for the object: path -> sha256
 
 
 @dataclass(frozen=True)
@@ -178,6 +184,7 @@ class Config:
     objects: dict
     cages: tuple
     raw: dict = field(repr=False, default_factory=dict)
+    files: dict = field(default_factory=dict)  #: every file the config read: path -> sha256
 
 
 # --------------------------------------------------------------------------
@@ -197,9 +204,14 @@ class Problems:
     def __init__(self, base_dir: Path):
         self.items: list[str] = []
         self.base_dir = base_dir
+        #: every file read while parsing: resolved path -> sha256 of its bytes
+        self.files: dict[str, str] = {}
+        self._scopes: list[dict] = []
 
     def add(self, path: str, message: str) -> None:
-        self.items.append(f"{path}: {message}")
+        item = f"{path}: {message}"
+        if item not in self.items:  # a shared default (``tolerances``) may fail for several cages
+            self.items.append(item)
 
     # -- structure ---------------------------------------------------------
     def mapping(self, path: str, value, allowed, required=()) -> dict | None:
@@ -238,14 +250,49 @@ class Problems:
             return None
         return float(value)
 
-    def integer(self, path: str, value, *, minimum=None):
+    def integer(self, path: str, value, *, minimum=None, maximum=None):
         if isinstance(value, bool) or not isinstance(value, int):
             self.add(path, f"must be an integer, got {_fmt(value)}")
+            return None
+        if minimum is not None and maximum is not None and not minimum <= value <= maximum:
+            self.add(path, f"must be an integer from {minimum} to {maximum}, got {value}")
             return None
         if minimum is not None and value < minimum:
             self.add(path, f"must be >= {minimum}, got {value}")
             return None
+        if maximum is not None and value > maximum:
+            self.add(path, f"must be <= {maximum}, got {value}")
+            return None
         return value
+
+    # -- files ---------------------------------------------------------------
+    def record_file(self, path) -> None:
+        """Note that the config read ``path``: its bytes join the config hash of every open scope.
+
+        A checkpoint row is reused by ``--resume`` only if its config hash
+        matches, so a mesh, effector file or image changed on disk must change
+        the hash, not only the YAML text that names it.
+        """
+        path = Path(path).resolve()
+        key = str(path)
+        if key not in self.files:
+            digest = hashlib.sha256()
+            with open(path, "rb") as handle:
+                for block in iter(lambda: handle.read(2**20), b""):
+                    digest.update(block)
+            self.files[key] = digest.hexdigest()
+        for scope in self._scopes:
+            scope[key] = self.files[key]
+
+    @contextlib.contextmanager
+    def file_scope(self):
+        """Collect, as a dict path -> sha256, the files read inside the ``with`` block."""
+        scope: dict[str, str] = {}
+        self._scopes.append(scope)
+        try:
+            yield scope
+        finally:
+            self._scopes.remove(scope)
 
     def vector(self, path: str, value, length: int, *, positive=False):
         ok = (
@@ -333,6 +380,7 @@ def parse_shape(problems: Problems, path: str, raw, allowed_extra=()) -> tuple[S
     except GeometryError as exc:
         problems.add(_join(path, "mesh"), str(exc).replace(f"{full}: ", "") + f": {full}")
         return None, collision, ()
+    problems.record_file(full)
     shape = Shape.from_mesh(mesh, source=str(full))
     notes = tuple(report.warnings())
     if collision == "convex":
@@ -418,10 +466,17 @@ def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> 
         checks = problems.integer(_join(path, "checks"), raw["checks"], minimum=1) or base.checks
     trials = base.trials
     if "trials" in raw:
-        trials = problems.integer(_join(path, "trials"), raw["trials"], minimum=1) or base.trials
+        trials = problems.integer(_join(path, "trials"), raw["trials"], minimum=1, maximum=DEFAULT_LIMITS.trials) or base.trials
     seed = base.seed
     if "seed" in raw:
-        seed = problems.integer(_join(path, "seed"), raw["seed"], minimum=1) or base.seed
+        low, high = SEED_RANGE
+        seed = problems.integer(_join(path, "seed"), raw["seed"], minimum=low, maximum=high) or base.seed
+    if seed + trials - 1 > SEED_RANGE[1]:
+        # trial i runs with seed + i: every one must be a valid OMPL seed
+        problems.add(
+            _join(path, "seed"),
+            f"seed + trials - 1 must be <= {SEED_RANGE[1]} (OMPL seeds are unsigned 32-bit), got {seed} + {trials} - 1",
+        )
     resolution = base.resolution
     if "resolution" in raw and raw["resolution"] is not None:
         resolution = problems.number(_join(path, "resolution"), raw["resolution"], positive=True)
@@ -456,6 +511,20 @@ def parse_tolerances(problems: Problems, path: str, raw, base: ToleranceSettings
     return ToleranceSettings(**values)
 
 
+def _separation_count(problems: Problems, path: str, span: float, step: float) -> int | None:
+    """How many separations ``span / step`` gives, refused before expanding when over the limit."""
+    count = np.floor(span / step + 1e-9) + 1
+    if not np.isfinite(count) or count > DEFAULT_LIMITS.separations:
+        shown = f"{count:.3g}" if np.isfinite(count) else "infinitely many"
+        problems.add(
+            path,
+            f"gives {shown} separations, more than the limit of {DEFAULT_LIMITS.separations}; "
+            f"expected a step of at least {_fmt(span / (DEFAULT_LIMITS.separations - 1))}, got {_fmt(step)}",
+        )
+        return None
+    return int(count)
+
+
 def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_raw) -> SeparationSpec | None:
     if not isinstance(raw, dict):
         problems.add(path, f"must be a mapping {{start, stop, step}} or {{values}}, got {_fmt(raw)}")
@@ -470,7 +539,9 @@ def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_
         if bracket[0] < 0 or bracket[0] > bracket[1]:
             problems.add(_join(path, "above_contact"), f"must be [low, high] with 0 <= low <= high, got {_fmt(bracket.tolist())}")
             return None
-        count = int(np.floor((bracket[1] - bracket[0]) / step + 1e-9)) + 1
+        count = _separation_count(problems, _join(path, "step"), bracket[1] - bracket[0], step)
+        if count is None:
+            return None
         values = tuple(float(round(bracket[0] + i * step, 12)) for i in range(count))
     elif "values" in raw:
         problems.mapping(path, raw, ("values",))
@@ -494,7 +565,9 @@ def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_
         if start > stop:
             problems.add(path, f"empty range: start {_fmt(start)} > stop {_fmt(stop)}")
             return None
-        count = int(np.floor((stop - start) / step + 1e-9)) + 1
+        count = _separation_count(problems, _join(path, "step"), stop - start, step)
+        if count is None:
+            return None
         values = tuple(float(round(start + i * step, 12)) for i in range(count))
     default_tolerance = (values[-1] - values[0]) / 64 if len(values) > 1 else 1.0
     tolerance = default_tolerance
@@ -527,29 +600,182 @@ COMMON_CAGE_KEYS = (
 )
 
 
+CAGE_NAME = re.compile(r"[A-Za-z0-9._-]+")
+
+
+def _check_contact_tolerance(problems: Problems, path: str, raw: dict, obj: ObjectSpec, contact: float) -> None:
+    """The object eroded by the contact tolerance must keep some volume."""
+    half = 0.5 * obj.shape.thinnest_feature()
+    if contact >= half:
+        where = "tolerances.contact" if "tolerances" in raw and "contact" in (raw.get("tolerances") or {}) else None
+        key = _join(path, where) if where else "tolerances.contact"
+        problems.add(
+            key,
+            f"must be less than half the thinnest feature of object {obj.name!r} ({_fmt(half)}): "
+            f"eroded by it, the object would vanish; got {_fmt(contact)}",
+        )
+
+
 def _cage_types() -> dict:
     from .cages import CAGE_TYPES
 
     return CAGE_TYPES
 
 
-def read_yaml(path: Path) -> dict:
-    """Parse a YAML file safely; malformed YAML is a ConfigError with the position."""
-    import yaml
+def read_yaml(path: Path, limits: Limits = DEFAULT_LIMITS) -> dict:
+    """Parse a YAML file safely.
 
+    Malformed YAML, text that is not UTF-8, a duplicate key and a document
+    whose aliases expand past ``limits.yaml_nodes`` are each a
+    :class:`ConfigError` that says where.
+    """
     path = Path(path)
+    if path.is_dir():
+        raise ConfigError([f"{path}: is a directory, expected a YAML file"], source=str(path))
     if not path.is_file():
         raise ConfigError([f"{path}: file not found"], source=str(path))
+    size = path.stat().st_size
+    if size > limits.yaml_bytes:
+        raise ConfigError([f"file is {size} bytes, more than the limit of {limits.yaml_bytes} for a YAML file"], source=str(path))
+    data = path.read_bytes()
     try:
-        data = yaml.safe_load(path.read_text())
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise ConfigError(
+            [f"not UTF-8 text: byte 0x{data[exc.start]:02x} at line {line} (offset {exc.start}); save the file as UTF-8"],
+            source=str(path),
+        ) from None
+    return parse_yaml_text(text, str(path), limits)
+
+
+def parse_yaml_text(text: str, source: str, limits: Limits = DEFAULT_LIMITS) -> dict:
+    """Parse YAML text as :func:`read_yaml` does (``source`` names it in errors)."""
+    import yaml
+
+    loader = _StrictLoader(text)
+    loader.cageplan_source = source
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            raise ConfigError(["top level: must be a mapping, got an empty document"], source=source)
+        _check_expansion(node, limits.yaml_nodes, source)
+        data = loader.construct_document(node)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc)
-        raise ConfigError([f"malformed YAML{where}: {problem}"], source=str(path)) from None
+        raise ConfigError([f"malformed YAML{where}: {problem}"], source=source) from None
+    finally:
+        loader.dispose()
     if not isinstance(data, dict):
-        raise ConfigError([f"top level: must be a mapping, got {_fmt(data)}"], source=str(path))
+        raise ConfigError([f"top level: must be a mapping, got {_fmt(data)}"], source=source)
     return data
+
+
+def _strict_loader_class():
+    import yaml
+
+    class StrictLoader(yaml.SafeLoader):
+        """SafeLoader that refuses duplicate keys (YAML keeps the last one silently)."""
+
+        def construct_mapping(self, node, deep=False):
+            seen = {}
+            for key_node, _ in node.value:
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    hash(key)
+                except TypeError:
+                    continue  # the base class reports unhashable keys
+                if key in seen:
+                    mark = key_node.start_mark
+                    raise ConfigError(
+                        [
+                            f"line {mark.line + 1}, column {mark.column + 1}: duplicate key {key!r} "
+                            f"(first at line {seen[key] + 1}); expected each key once"
+                        ],
+                        source=self.cageplan_source,
+                    )
+                seen[key] = key_node.start_mark.line
+            return super().construct_mapping(node, deep=deep)
+
+    return StrictLoader
+
+
+def _StrictLoader(text: str):
+    global _STRICT_LOADER
+    if _STRICT_LOADER is None:
+        _STRICT_LOADER = _strict_loader_class()
+    return _STRICT_LOADER(text)
+
+
+_STRICT_LOADER = None
+
+
+def _check_expansion(root, limit: int, source: str) -> None:
+    """Refuse a YAML node graph whose aliases expand to more than ``limit`` nodes.
+
+    Aliases make the parsed document a DAG: its expanded size is computed in
+    time linear in the *distinct* nodes (memoised), so a bomb is measured,
+    never expanded. The error names the smallest key path that is over.
+    """
+    import yaml
+
+    sizes: dict[int, int] = {}
+    active: set[int] = set()
+
+    def children(node):
+        if isinstance(node, yaml.MappingNode):
+            return [item for pair in node.value for item in pair]
+        if isinstance(node, yaml.SequenceNode):
+            return list(node.value)
+        return []
+
+    def size(node) -> int:
+        key = id(node)
+        if key in sizes:
+            return sizes[key]
+        if key in active:
+            raise ConfigError([f"recursive YAML alias at line {node.start_mark.line + 1}: a node contains itself"], source=source)
+        active.add(key)
+        total = 1
+        stack = children(node)
+        for child in stack:
+            total += size(child)
+        active.discard(key)
+        sizes[key] = total
+        return total
+
+    import sys
+
+    depth = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(depth, 20000))
+    try:
+        total = size(root)
+    finally:
+        sys.setrecursionlimit(depth)
+    if total <= limit:
+        return
+    # descend to the smallest subtree that is still over the limit: its key path is the culprit
+    path, node = "", root
+    while True:
+        if isinstance(node, yaml.MappingNode):
+            entries = [(_join(path, k.value if isinstance(k, yaml.ScalarNode) else "?"), v) for k, v in node.value]
+        elif isinstance(node, yaml.SequenceNode):
+            entries = [(_join(path, i), v) for i, v in enumerate(node.value)]
+        else:
+            break
+        over = [(p, v) for p, v in entries if sizes[id(v)] > limit]
+        if not over:
+            break
+        path, node = over[0]
+    raise ConfigError(
+        [
+            f"{path or 'top level'}: expands to {sizes[id(node)]} YAML nodes through aliases (*name), "
+            f"more than the limit of {limit}; expected a config without alias bombs"
+        ],
+        source=source,
+    )
 
 
 def load_config(path) -> Config:
@@ -572,9 +798,10 @@ def load_config(path) -> Config:
     raw_objects = raw.get("objects", {})
     if isinstance(raw_objects, dict):
         for name, spec in raw_objects.items():
-            shape, collision, notes = parse_shape(problems, f"objects.{name}", spec)
+            with problems.file_scope() as files:
+                shape, collision, notes = parse_shape(problems, f"objects.{name}", spec)
             if shape is not None:
-                objects[name] = ObjectSpec(name=str(name), shape=shape, collision=collision, notes=notes)
+                objects[name] = ObjectSpec(name=str(name), shape=shape, collision=collision, notes=notes, files=files)
     elif "objects" in raw:
         problems.add("objects", f"must be a mapping of name -> shape, got {_fmt(raw_objects)}")
 
@@ -593,7 +820,7 @@ def load_config(path) -> Config:
             cages.append(cage)
     if problems.items:
         raise ConfigError(problems.items, source=str(path))
-    return Config(path=path, units=units, objects=objects, cages=tuple(cages), raw=raw)
+    return Config(path=path, units=units, objects=objects, cages=tuple(cages), raw=raw, files=dict(problems.files))
 
 
 def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolerances) -> CageSpec | None:
@@ -607,6 +834,11 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     builder = cage_types[kind]
     problems.mapping(path, raw, COMMON_CAGE_KEYS + builder.keys, required=("object", "separation") + builder.required)
     name = str(raw.get("name", f"cage{index}"))
+    if not CAGE_NAME.fullmatch(name):
+        # names become file names (plots/<name>.png): no path separators, nothing a shell or a browser trips on
+        problems.add(_join(path, "name"), f"must match [A-Za-z0-9._-]+ (letters, digits, '.', '_', '-'), got {_fmt(raw.get('name'))}")
+    elif name in (".", ".."):
+        problems.add(_join(path, "name"), f"must not be {name!r}, which names a folder")
     object_name = raw.get("object")
     obj = None
     if object_name is not None and object_name not in objects:
@@ -626,6 +858,8 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     cage_planner = parse_planner(problems, _join(path, "planner"), raw.get("planner"), planner)
     cage_tolerances = parse_tolerances(problems, _join(path, "tolerances"), raw.get("tolerances"), tolerances)
     object_pose = parse_pose(problems, _join(path, "object_pose"), raw.get("object_pose"))
+    if obj is not None and cage_tolerances.contact is not None:
+        _check_contact_tolerance(problems, path, raw, obj, cage_tolerances.contact)
     environment = []
     raw_env = raw.get("environment", [])
     if not isinstance(raw_env, list):
@@ -638,7 +872,8 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     count_before = len(problems.items)
     # Builders validate their keys even without a usable object, so every
     # problem is reported in one go; they return None when obj is None.
-    family = builder.build(problems, path, raw, obj, object_pose, tuple(environment))
+    with problems.file_scope() as cage_files:
+        family = builder.build(problems, path, raw, obj, object_pose, tuple(environment))
     if family is None or separation is None or len(problems.items) > count_before:
         return None
     if separation.relative:
@@ -656,6 +891,8 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
                 "object": raw_objects.get(object_name),
                 "planner": cage_planner.__dict__,
                 "tolerances": cage_tolerances.__dict__,
+                # the bytes of every file behind the cage: meshes, effector files, images
+                "files": sorted({**(obj.files if obj is not None else {}), **cage_files}.items()),
             },
             sort_keys=True,
             default=str,

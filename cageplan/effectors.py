@@ -68,10 +68,12 @@ def read_definition_file(problems: Problems, key: str, value, what: str = "effec
         problems.add(key, f"{what} file not found: {path}")
         return None
     try:
-        return path, read_yaml(path)
+        raw = read_yaml(path)
     except ConfigError as exc:
         problems.add(key, "; ".join(exc.problems))
         return None
+    problems.record_file(path)
+    return path, raw
 
 
 def load_effector(problems: Problems, key: str, value) -> EffectorSpec | None:

@@ -9,8 +9,8 @@ per query is what makes ``seed`` reproducible whatever ran before it
 
 from __future__ import annotations
 
-import json
 import logging
+import math
 import multiprocessing
 import os
 import sys
@@ -18,15 +18,15 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import CageplanError
+from .checkpoint import ROWS_FILE, Checkpoint, key_of, read_rows, row_key  # noqa: F401  (re-exported)
+from .cluster import ClusterPool
+from .errors import CageplanError, ConfigError
+from .limits import DEFAULT_LIMITS
 from .query import QuerySettings, Verdict, run_query
 from .search import make_search, separation_verdict, summarize
 from .soft import has_soft_parts, soft_hold
 
 log = logging.getLogger(__name__)
-
-ROWS_FILE = "queries.jsonl"
-
 
 @dataclass(frozen=True)
 class QueryJob:
@@ -54,10 +54,6 @@ class QueryJob:
     @property
     def key(self) -> tuple:
         return row_key(self.cage, self.separation, self.trial, self.seed, self.config_hash)
-
-
-def row_key(cage: str, separation: float, trial: int, seed: int, config_hash: str) -> tuple:
-    return (cage, f"{float(separation):.12g}", int(trial), int(seed), config_hash)
 
 
 def jobs_for(cage, separation: float) -> list[QueryJob]:
@@ -129,21 +125,6 @@ def _execute_in_worker(job: QueryJob) -> dict:
         raise RuntimeError(f"query {job.cage} s={job.separation} trial={job.trial} failed: {exc}") from None
 
 
-def read_rows(path: Path) -> list[dict]:
-    """Rows of a checkpoint file; a truncated last line (a crash mid-write) is dropped."""
-    rows = []
-    if not path.is_file():
-        return rows
-    for line in path.read_text().splitlines():
-        if not line.strip():
-            continue
-        try:
-            rows.append(json.loads(line))
-        except json.JSONDecodeError:
-            log.warning("%s: dropping an incomplete line", path)
-    return rows
-
-
 class Progress:
     """Progress of a batch on a text stream (one updating line on a terminal)."""
 
@@ -192,16 +173,30 @@ class Runner:
     progress : text stream or None
     scheduler : str or None
         Address of a dask.distributed scheduler: the queries run on its
-        workers instead of a local pool (:class:`DaskPool`).
+        workers instead of a local pool (:class:`~cageplan.cluster.ClusterPool`).
     """
 
-    def __init__(self, config, out_dir: Path, workers: int = 1, resume: bool = False, progress=None, scheduler: str | None = None):
+    def __init__(
+        self,
+        config,
+        out_dir: Path,
+        workers: int = 1,
+        resume: bool = False,
+        progress=None,
+        scheduler: str | None = None,
+        overwrite: bool = False,
+        max_queries: int = DEFAULT_LIMITS.queries,
+    ):
         self.config = config
         self.out_dir = Path(out_dir)
         self.workers = max(1, int(workers))
         self.resume = resume
+        self.overwrite = overwrite
+        self.max_queries = max_queries
         self.progress_stream = progress
         self.scheduler = scheduler
+        self.reused = 0
+        self.foreign = 0
 
     def run(self) -> tuple[list, list[dict]]:
         """Run the batch.
@@ -211,22 +206,27 @@ class Runner:
         summaries : list of CageSummary
         rows : list of dict
         """
-        self.out_dir.mkdir(parents=True, exist_ok=True)
-        rows_path = self.out_dir / ROWS_FILE
-        done: dict[tuple, dict] = {}
-        if self.resume:
-            for row in read_rows(rows_path):
-                done[row_key(row["cage"], row["separation"], row["trial"], row["seed"], row["config_hash"])] = row
-            log.info("resuming: %d finished queries found in %s", len(done), rows_path)
-        else:
-            rows_path.write_text("")
+        check_query_budget(self.config, self.max_queries)
+        checkpoint = Checkpoint(
+            self.out_dir,
+            resume=self.resume,
+            overwrite=self.overwrite,
+            hashes={cage.config_hash for cage in self.config.cages},
+        )
+        with checkpoint:
+            self.foreign = checkpoint.foreign
+            if self.resume:
+                log.info("resuming: %d finished queries found in %s", len(checkpoint.done), checkpoint.path)
+            return self._run(checkpoint)
+
+    def _run(self, checkpoint: Checkpoint) -> tuple[list, list[dict]]:
+        done = checkpoint.done
         searches = {cage.name: make_search(cage) for cage in self.config.cages}
         cages = {cage.name: cage for cage in self.config.cages}
         collected: dict[str, list[dict]] = {name: [] for name in cages}
         progress = Progress(self.progress_stream, 0)
-        self.reused = 0
-        pool_context = DaskPool(self.scheduler) if self.scheduler else _Pool(self.workers)
-        with open(rows_path, "a") as sink, pool_context as pool:
+        pool_context = ClusterPool(self.scheduler) if self.scheduler else _Pool(self.workers)
+        with pool_context as pool:
             while True:
                 jobs = [
                     job
@@ -247,9 +247,8 @@ class Runner:
                     else:
                         todo.append(job)
                 for row in pool.map_unordered(todo):
-                    sink.write(json.dumps(row) + "\n")
-                    sink.flush()
-                    batch[row_key(row["cage"], row["separation"], row["trial"], row["seed"], row["config_hash"])] = row
+                    checkpoint.append(row)
+                    batch[key_of(row)] = row
                     progress.update(row)
                 for job in jobs:
                     collected[job.cage].append(batch[job.key])
@@ -272,6 +271,13 @@ class Runner:
 PRELOAD = ["cageplan.runner", "cageplan.escape", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"]
 
 
+def _quiet_worker() -> None:
+    """Workers leave Ctrl-C to the parent, which stops them and keeps the finished rows."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 class _Pool:
     """A pool whose every task gets a fresh process forked from a clean server."""
 
@@ -288,7 +294,7 @@ class _Pool:
         if self._pool is None:
             context = multiprocessing.get_context("forkserver")
             context.set_forkserver_preload(PRELOAD)
-            self._pool = context.Pool(self.workers, maxtasksperchild=1)
+            self._pool = context.Pool(self.workers, initializer=_quiet_worker, maxtasksperchild=1)
         return self._pool.imap_unordered(_execute_in_worker, jobs)
 
     def __exit__(self, *exc):
@@ -301,58 +307,29 @@ class _Pool:
         return False
 
 
-class DaskPool:
-    """Queries on the workers of a dask.distributed cluster (the ``distributed`` extra).
-
-    Rows come back as they finish and are checkpointed here, as with the local
-    pool. Each query still runs in a fresh process, forked on the dask worker
-    from a clean fork server (:func:`execute_in_fresh_process`): OMPL's seed only
-    applies before its first RNG, so the rows equal those of a local run.
-    """
-
-    def __init__(self, address: str):
-        self.address = address
-        self._client = None
-
-    def __enter__(self):
-        try:
-            from distributed import Client
-        except ImportError:
-            raise CageplanError(
-                "--scheduler needs dask.distributed, which is not installed; install it with: pip install 'cageplan[distributed]'"
-            ) from None
-        try:
-            self._client = Client(self.address, timeout=30)
-        except (OSError, TimeoutError) as exc:
-            raise CageplanError(f"--scheduler: cannot reach the dask scheduler at {self.address!r}: {exc}") from None
-        return self
-
-    def map_unordered(self, jobs):
-        if not jobs:
-            return iter(())
-        from distributed import as_completed
-
-        futures = self._client.map(execute_in_fresh_process, jobs, pure=False)
-        return (future.result() for future in as_completed(futures))
-
-    def __exit__(self, *exc):
-        if self._client is not None:
-            self._client.close()
-        return False
+def query_upper_bound(cage) -> int:
+    """The most queries a cage's search can run: every sweep value, or a full bisection."""
+    trials = cage.planner.trials
+    if cage.search == "sweep":
+        return len(cage.separation.values) * trials
+    span = cage.separation.high - cage.separation.low
+    steps = max(0, math.ceil(math.log2(max(span / cage.separation.tolerance, 1.0))))
+    return (2 + steps) * trials
 
 
-_FRESH_PROCESSES = None
-
-
-def execute_in_fresh_process(job: QueryJob) -> dict:
-    """Run one job in a new process forked from this process's fork server (for dask workers)."""
-    global _FRESH_PROCESSES
-    if _FRESH_PROCESSES is None:
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(PRELOAD)
-        # as many processes as the dask worker runs tasks at once; each serves one query
-        _FRESH_PROCESSES = context.Pool(os.cpu_count() or 1, maxtasksperchild=1)
-    return _FRESH_PROCESSES.apply(_execute_in_worker, (job,))
+def check_query_budget(config, max_queries: int) -> None:
+    """Refuse, before any work, a batch of more than ``max_queries`` queries."""
+    counts = [(index, cage, query_upper_bound(cage)) for index, cage in enumerate(config.cages)]
+    total = sum(count for _, _, count in counts)
+    if total <= max_queries:
+        return
+    largest = sorted(counts, key=lambda item: -item[2])[:3]
+    detail = "; ".join(f"cages[{i}] ({cage.name}): {count}" for i, cage, count in largest)
+    raise ConfigError(
+        [f"batch: up to {total} queries, more than the limit of {max_queries} ({detail}); "
+         "raise it with --max-queries if you mean it"],
+        source=str(config.path),
+    )
 
 
 def default_workers() -> int:

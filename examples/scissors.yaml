@@ -7,7 +7,7 @@ planner: {checks: 150000, time_limit: 20, trials: 3, seed: 1}   # a check budget
 objects:
   scissors_open: {mesh: ../objects/scissors_open.stl}
   scissors_closed: {mesh: ../objects/scissors_closed.stl}
-  ycb_scissors: {mesh: ../../shared/objects/ycb_scissors/scissors.stl}
+  ycb_scissors: {mesh: ../objects/ycb_scissors/scissors.stl}
 cages:
   - name: parametric-open-2-fingers
     type: ring

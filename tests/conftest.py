@@ -6,8 +6,8 @@ import pytest
 sys.path.insert(0, str(Path(__file__).parent))
 
 REPO = Path(__file__).resolve().parents[1]
-SHARED = REPO.parent / "shared"
-SCISSORS_SCAN = SHARED / "objects" / "ycb_scissors" / "scissors.stl"
+#: the real YCB scan, vendored with its licence (objects/ycb_scissors/README.md)
+SCISSORS_SCAN = REPO / "objects" / "ycb_scissors" / "scissors.stl"
 
 
 @pytest.fixture(scope="session", autouse=True)

@@ -45,7 +45,6 @@ def test_parametric_band_thickness_by_ray_casting():
     assert profile.thickest == pytest.approx(0.008, abs=1e-6)  # through the shank to the pivot boss
 
 
-@pytest.mark.skipif(not SCISSORS_SCAN.is_file(), reason="shared scissors scan not present")
 def test_real_scan_through_holes():
     mesh, _, holes = holes_of(SCISSORS_SCAN, min_area=1e-6)
     assert [round(h.area * 1e6) for h in holes] == [1031, 691, 34]

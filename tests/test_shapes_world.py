@@ -89,7 +89,6 @@ def test_mesh_inside_mesh_is_reported_as_enclosure():
     assert start.message == "object 'cube' is enclosed by 'shell' at the start pose"
 
 
-@pytest.mark.skipif(not SCISSORS_SCAN.is_file(), reason="shared scissors scan not present")
 def test_real_scissors_scan_resting_on_a_table_is_a_valid_start():
     from cageplan.geometry.meshes import load_mesh
     from cageplan.scene import centred_object

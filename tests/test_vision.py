@@ -28,7 +28,6 @@ def test_picture_holes_match_mesh_holes(variant):
         assert abs(a.area - b.area) < perimeter / PPM
 
 
-@pytest.mark.skipif(not SCISSORS_SCAN.is_file(), reason="shared scissors scan not present")
 def test_picture_of_the_real_scan_finds_its_two_handle_holes_and_the_slot():
     mesh = trimesh.load(SCISSORS_SCAN)
     holes = holes_from_image(*render_top_view(mesh, PPM), min_area=1e-6)

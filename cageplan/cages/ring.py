@@ -251,6 +251,7 @@ def _parse_image(problems, path, raw):
     except GeometryError as exc:
         problems.add(f"{path}.file", str(exc))
         return None
+    problems.record_file(problems.base_dir / raw["file"])
     if scale is None or origin is None:
         return None
     return image, TopViewCamera(scale, origin)

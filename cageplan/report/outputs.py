@@ -45,6 +45,8 @@ def provenance(config, started: float, workers: int, resumed: int = 0) -> dict:
     return {
         "config": config.path.name,
         "config_hashes": {cage.name: cage.config_hash for cage in config.cages},
+        # the bytes behind the config: a changed mesh changes these and the config hashes
+        "files": dict(sorted(config.files.items())),
         "seeds": {cage.name: cage.planner.seed for cage in config.cages},
         "packages": python_environment(),
         "platform": platform.platform(),
