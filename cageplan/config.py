@@ -240,7 +240,11 @@ class Problems:
     # -- scalars -------------------------------------------------------------
     def number(self, path: str, value, *, positive=False, nonnegative=False):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-            self.add(path, f"must be a number, got {_fmt(value)}")
+            hint = ""
+            if isinstance(value, str) and _looks_numeric(value):
+                # YAML 1.1 reads 1e-3 (no dot) as text
+                hint = f" (YAML reads {value} as text; write it with a dot, e.g. {_yaml_float(value)})"
+            self.add(path, f"must be a number, got {_fmt(value)}{hint}")
             return None
         if positive and value <= 0:
             self.add(path, f"must be > 0, got {_fmt(value)}")
@@ -307,6 +311,18 @@ class Problems:
             self.add(path, f"every value must be > 0, got {_fmt(value)}")
             return None
         return np.asarray(value, dtype=np.float64)
+
+
+def _looks_numeric(text: str) -> bool:
+    try:
+        return bool(np.isfinite(float(text)))
+    except ValueError:
+        return False
+
+
+def _yaml_float(text: str) -> str:
+    mantissa, _, exponent = text.lower().partition("e")
+    return f"{mantissa if '.' in mantissa else mantissa + '.0'}{'e' + exponent if exponent else ''}"
 
 
 def _join(path: str, key) -> str:

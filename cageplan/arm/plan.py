@@ -99,6 +99,13 @@ def load_plan(path: Path, raw: dict) -> dict:
     settings["standoff"] = problems.number("standoff", raw.get("standoff", 0.0), nonnegative=True)
     settings["ik_restarts"] = problems.integer("ik_restarts", raw.get("ik_restarts", 50), minimum=0)
     settings["initial"] = raw.get("initial")
+    initial = settings["initial"]
+    if "initial" in raw and not (
+        isinstance(initial, list)
+        and initial
+        and all(isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v) for v in initial)
+    ):
+        problems.add("initial", f"must be a list of finite joint values, got {initial!r}")
     links = raw.get("effector_links")
     if not (isinstance(links, list) and links and all(isinstance(x, str) for x in links)):
         problems.add("effector_links", f"must be a list of link names, got {links!r}")
@@ -112,8 +119,7 @@ def _caged_max(settings, cage, config=None) -> float:
     """``caged_max`` of the cage: from its ``summary.json``, or verified inline when there is none."""
     summary = settings["summary"] or Path("results") / settings["cage_config"].stem / "summary.json"
     if Path(summary).is_file():
-        rows = {row["cage"]: row for row in json.loads(Path(summary).read_text())["cages"]}
-        value = rows.get(cage.name, {}).get("caged_max")
+        value = _summary_caged_max(Path(summary), cage.name)
         source = str(summary)
     elif config is not None:
         import dataclasses
@@ -130,6 +136,24 @@ def _caged_max(settings, cage, config=None) -> float:
     if value is None:
         raise PlanningFailure(f"cage {cage.name!r} has no caged_max in {source}: it was not verified as caged")
     return float(value)
+
+
+def _summary_caged_max(path: Path, cage_name: str):
+    """``caged_max`` of one cage from a ``summary.json`` written by ``verify`` (ConfigError if it is not one)."""
+    try:
+        document = json.loads(path.read_text())
+        rows = {row["cage"]: row for row in document["cages"]}
+        value = rows.get(cage_name, {}).get("caged_max")
+        if value is not None and not (isinstance(value, (int, float)) and np.isfinite(value)):
+            raise ValueError(f"caged_max of {cage_name!r} is {value!r}")
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, AttributeError, ValueError) as exc:
+        reason = f"{type(exc).__name__}: {exc}" if not isinstance(exc, json.JSONDecodeError) else f"not JSON ({exc})"
+        raise ConfigError(
+            [f"cage.summary: {path} is not a summary.json written by cageplan verify ({reason}); "
+             "expected {\"cages\": [{\"cage\": ..., \"caged_max\": ...}, ...]}"],
+            source="plan",
+        ) from None
+    return value
 
 
 def run_plan(path: Path, out_dir: Path, stdout) -> int:

@@ -18,6 +18,7 @@ from ..analytic.four_pin import (
 )
 from ..errors import ConfigError, GeometryError
 from ..geometry.projection import projection_grid
+from ..limits import DEFAULT_LIMITS
 from .four_pin_plots import plot_attractive_region, plot_width_map
 from .tables import write_csv
 
@@ -28,13 +29,29 @@ def _load(args):
     problems = []
     if args.scale <= 0:
         problems.append(f"--scale: must be > 0, got {args.scale:g}")
-    if args.steps < 2:
-        problems.append(f"--steps: must be >= 2, got {args.steps}")
+    if not 2 <= args.steps <= DEFAULT_LIMITS.fourpin_steps:
+        problems.append(f"--steps: must be from 2 to {DEFAULT_LIMITS.fourpin_steps}, got {args.steps}")
+    elif hasattr(args, "yaws"):
+        cells = args.steps**2 * args.yaws * args.offsets
+        if cells > DEFAULT_LIMITS.fourpin_grid_cells:
+            problems.append(
+                f"--steps, --yaws, --offsets: the placement grid has {args.steps}^2 x {args.yaws} x {args.offsets} = {cells} cells, "
+                f"more than the limit of {DEFAULT_LIMITS.fourpin_grid_cells}"
+            )
     if not 0 < args.tilt < 90:
         problems.append(f"--tilt: must be in (0, 90) degrees, got {args.tilt:g}")
     for name in ("opening", "ratio", "pin_radius"):
         if getattr(args, name, 1.0) <= 0:
             problems.append(f"--{name.replace('_', '-')}: must be > 0, got {getattr(args, name):g}")
+    if not problems and hasattr(args, "opening"):
+        gripper = FourPinGripper(args.pin_radius, args.opening, args.ratio * args.opening)
+        if gripper.gap <= 0:
+            least = 4 * args.pin_radius / np.hypot(1.0, args.ratio)
+            problems.append(
+                f"--opening: the pins would overlap (gap between neighbouring pins {gripper.gap:g}); "
+                f"expected an opening greater than {least:g} for --pin-radius {args.pin_radius:g} and --ratio {args.ratio:g}, "
+                f"got {args.opening:g}"
+            )
     if problems:
         raise ConfigError(problems, source="command line")
     try:
