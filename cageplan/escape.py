@@ -17,6 +17,7 @@ from typing import Callable
 
 import numpy as np
 
+from .errors import PlannerError
 from .geometry.transforms import random_quaternions
 from .planners import PLANNERS, make_planner
 
@@ -27,6 +28,10 @@ GOAL_BATCH = 512
 #: Goal samples a planner may take. BIT* draws all of them in setup(), so
 #: this must stay finite; bidirectional trees need only a few valid ones.
 MAX_GOAL_SAMPLES = 512
+
+
+#: Most check states a motion may need (OMPL counts them in an unsigned int; this leaves room).
+MAX_MOTION_SEGMENTS = 2**30
 
 
 class PlanStatus(enum.Enum):
@@ -144,20 +149,49 @@ def motion_fraction(problem: EscapeProblem) -> float:
     ``fraction * π``, so any object point moves at most ``fraction * L * (D + π)``.
     """
     diagonal = 2.0 * problem.bounds_half_width / problem.length_scale * math.sqrt(3.0)
-    return problem.resolution / (problem.length_scale * (diagonal + math.pi))
+    fraction = problem.resolution / (problem.length_scale * (diagonal + math.pi))
+    if 1.0 / fraction > MAX_MOTION_SEGMENTS:
+        # OMPL counts a motion's check states in an unsigned int: past 2^32 the count wraps to a few, and a
+        # planner then "checks" a workspace-long motion at a handful of states (measured: paths through a shell)
+        raise PlannerError(
+            f"the workspace is {1.0 / fraction:.3g} planning resolutions across, more than the {MAX_MOTION_SEGMENTS:.3g} "
+            f"that OMPL's motion checks can count; expected a coarser resolution than {problem.resolution:g} "
+            f"or effectors closer to the object"
+        )
+    return fraction
 
 
-def space_information(problem: EscapeProblem, counter=None):
-    """OMPL SpaceInformation of an escape problem, its validity checker counting into ``counter[0]``."""
+def space_information(problem: EscapeProblem, counter=None, max_checks: int | None = None, deadline: float | None = None):
+    """OMPL SpaceInformation of an escape problem, its validity checker counting into ``counter[0]``.
+
+    Parameters
+    ----------
+    problem : EscapeProblem
+    counter : list of one int, optional
+        Incremented at every validity check.
+    max_checks : int or None
+    deadline : float or None
+        ``time.perf_counter()`` value. Once either budget is spent, every
+        check answers "invalid" at once. OMPL tests its termination condition
+        only between iterations, and one motion check can hold millions of
+        states (an object far from a huge workspace); an exhausted checker
+        makes that motion fail at its next state instead. Answering "invalid"
+        is the conservative side: it can hide an escape, never invent one.
+    """
     from ompl import base as ob
 
     L = problem.length_scale
     si = ob.SpaceInformation(_space(problem))
     counter = counter if counter is not None else [0]
     is_valid = problem.is_valid
+    limit = math.inf if max_checks is None else int(max_checks)
+    stop_at = math.inf if deadline is None else float(deadline)
+    clock = time.perf_counter
 
     def validity(state) -> bool:
         counter[0] += 1
+        if counter[0] > limit or clock() > stop_at:
+            return False
         r = state.rotation()
         # bool(): a numpy bool returned to the bindings raises std::bad_cast in solve().
         return bool(is_valid((state.getX() * L, state.getY() * L, state.getZ() * L), (r.w, r.x, r.y, r.z)))
@@ -206,7 +240,8 @@ def plan_escape(
 
     L = problem.length_scale
     counter = [0]
-    si = space_information(problem, counter)
+    # the planner's clock starts at solve(); setup is a few milliseconds, so the deadline is set here
+    si = space_information(problem, counter, max_checks, time.perf_counter() + float(time_limit))
     start = to_state(si, problem.start, L)
 
     pdef = ob.ProblemDefinition(si)
@@ -231,6 +266,7 @@ def plan_escape(
     began = time.perf_counter()
     status = algorithm.solve(condition)
     elapsed = time.perf_counter() - began
+    counter[0] = min(counter[0], int(max_checks)) if max_checks is not None else counter[0]  # refused calls are no checks
     # Status enums are unreliable (AORRTC reports INVALID_GOAL with exact
     # solutions; APPROXIMATE_SOLUTION is truthy): ask the problem definition.
     if pdef.hasExactSolution():

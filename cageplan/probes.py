@@ -178,7 +178,10 @@ def run_probes(
         resolution: a lift must be able to land in a window narrower than a step.
         """
         nonlocal checks
-        count = int(np.ceil(longest / resolution))
+        count = int(min(np.ceil(longest / resolution), settings.max_checks - checks))
+        if count * resolution < longest:
+            # the budget ends before the stretch does: report only what was checked (blocked beyond)
+            longest = max(0, count - 1) * resolution
         for k in range(1, count + 1):
             checks += 1
             if not is_free(origin + k * resolution * direction, turn):
@@ -229,6 +232,8 @@ def run_probes(
                 break
             turned = matrix_to_quat(axis_angle_matrix(axis, np.radians(degrees)) @ start_rotation)
             turns = int(np.ceil(np.radians(abs(degrees)) * length_scale / resolution))
+            if turns > settings.max_checks - checks:
+                break
             free = True
             for k in range(1, turns + 1):
                 checks += 1

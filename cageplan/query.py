@@ -68,6 +68,7 @@ class Finder(enum.Enum):
 
     PLANNER = "planner"
     PROBE = "probe"
+    START = "start"  #: the (valid) start already lies in the far region: nothing holds the object
 
 
 @dataclass(frozen=True)
@@ -234,6 +235,21 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
     checks, attempts, tunnels = 0, 0, 0
     plan_time = certify_time = 0.0
     start_state = np.concatenate([start.position, start.quat])
+    reach = float(np.linalg.norm(start.position - center))
+    if reach >= goal_radius:
+        # The escape region is "beyond the effectors' sphere": a valid start out there escapes with no motion.
+        # Planning from it would be wrong both ways (OMPL's bounds exclude it; probes measure from inside).
+        return EscapeResult(
+            Verdict.ESCAPED,
+            time.perf_counter() - began,
+            world.checks,
+            found_by=Finder.START,
+            path=start_state[None, :],
+            min_clearance=float(world.clearance(start.position, start.quat)),
+            message=f"the start is already outside the cage: {reach:.6g} from the effectors' centre, "
+            f"beyond the far region's radius {goal_radius:.6g}",
+            **common,
+        )
     probe_time = 0.0
     if settings.probes:
         probe_began = time.perf_counter()

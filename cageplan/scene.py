@@ -79,7 +79,13 @@ class Scene:
         return min(body.shape.thinnest_feature() for body in bodies)
 
     def effector_sphere(self) -> tuple[np.ndarray, float]:
-        """Centre and radius of a sphere containing every effector and the object's start.
+        """Centre and radius of a sphere containing every effector.
+
+        The object escapes once its centre is an object radius (plus a
+        margin) beyond this sphere: it can then touch no effector. A start
+        already out there escapes with no motion (:class:`~cageplan.query.Finder`
+        ``START``); the sphere is not grown to contain it, which would make
+        an object placed far away look caged by the distance alone.
 
         Returns
         -------
@@ -90,8 +96,6 @@ class Scene:
         centers = np.array([c for c, _ in spheres])
         center = centers.mean(axis=0)
         radius = max(float(np.linalg.norm(c - center)) + r for c, r in spheres)
-        start = self.object.pose[:3, 3]
-        radius = max(radius, float(np.linalg.norm(start - center)))
         return center, radius
 
 

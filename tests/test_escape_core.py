@@ -137,3 +137,45 @@ def test_interpolation_matches_ompl_slerp_midpoint():
     mid = interpolate(a, b, 0.5)
     assert mid[:3] == pytest.approx([0.5, 1.0, 0.0])
     assert mid[3:] == pytest.approx([np.cos(np.pi / 8), 0, 0, np.sin(np.pi / 8)])
+
+
+@pytest.mark.parametrize("planner", ["RRT", "KPIECE1", "RRTConnect"])
+def test_the_check_budget_bounds_motion_checks_inside_one_planner_step(planner):
+    # A closed shell 20 km across checked every millimetre: one motion check of a single RRT step holds
+    # millions of states, and OMPL tests its termination condition only between steps.
+    calls = [0]
+
+    def is_valid(position, quat):
+        calls[0] += 1
+        return not 0.5e4 <= float(np.linalg.norm(position)) <= 0.6e4
+
+    huge = EscapeProblem(is_valid, START, 0.05, np.zeros(3), 1e4, 1e-3)
+    outcome = plan_escape(huge, planner, 600.0, np.random.default_rng(1), max_checks=2000)
+    assert outcome.status is PlanStatus.NOT_FOUND
+    assert calls[0] == 2000  # not one check past the budget reaches the world
+    assert outcome.checks == 2000
+
+
+def test_the_time_limit_bounds_motion_checks_inside_one_planner_step():
+    calls = [0]
+
+    def is_valid(position, quat):
+        calls[0] += 1
+        return not 0.5e4 <= float(np.linalg.norm(position)) <= 0.6e4
+
+    huge = EscapeProblem(is_valid, START, 0.05, np.zeros(3), 1e4, 1e-3)
+    outcome = plan_escape(huge, "RRT", 0.2, np.random.default_rng(1))
+    assert outcome.status is PlanStatus.NOT_FOUND
+    # a run past the deadline answers "invalid" without calling the world: the calls stop where the time did
+    assert calls[0] < outcome.checks
+
+
+def test_a_workspace_too_many_resolutions_across_is_refused():
+    # OMPL would count a motion's states in an unsigned int that wraps: such a planner "checks" a motion at 5 states
+    huge = EscapeProblem(lambda p, q: True, START, 0.05, np.zeros(3), 1e6, 1e-3)
+    with pytest.raises(PlannerError) as error:
+        plan_escape(huge, "RRT", 1.0, np.random.default_rng(1), max_checks=100)
+    assert str(error.value) == (
+        "the workspace is 3.46e+09 planning resolutions across, more than the 1.07e+09 that OMPL's motion checks can "
+        "count; expected a coarser resolution than 0.001 or effectors closer to the object"
+    )

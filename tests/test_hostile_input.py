@@ -189,3 +189,16 @@ def test_plan_refuses_nan_joints_and_a_malformed_summary(tmp_path, capsys):
     (tmp_path / "summary.json").write_text(json.dumps({"cages": [{"cage": "pins", "caged_max": "wide"}]}))
     assert main(["plan", str(plan), "--out", str(tmp_path / "out")]) == 2
     assert "(ValueError: caged_max of 'pins' is 'wide')" in capsys.readouterr().err
+
+
+def test_an_object_placed_far_from_its_cage_escapes_with_no_motion_and_a_bounded_budget(tmp_path):
+    from cageplan.config import load_config
+    from cageplan.query import Finder, QuerySettings, Verdict, run_query
+
+    path = tmp_path / "far.yaml"
+    path.write_text(BASE.replace("position: [0, 0, 0.02]", "position: [1000000, 0, 0.02]"))
+    scene = load_config(path).cages[0].family.scene(0.03)
+    result = run_query(scene, QuerySettings(planner="RRT", time_limit=0.5, max_checks=2000, probes=True))
+    assert result.verdict is Verdict.ESCAPED and result.found_by is Finder.START
+    assert result.states_checked < 100  # the start checks only: no probe or planner ran
+    assert result.message.startswith("the start is already outside the cage: 1e+06 from the effectors' centre")
