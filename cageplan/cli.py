@@ -224,8 +224,11 @@ def verify(args) -> int:
         )
     if args.resume and args.overwrite:
         raise ConfigError(["--overwrite: not used with --resume (one keeps the rows, the other empties them)"], source="command line")
+    loading = time.perf_counter()
     config = load_config(args.config)
-    problems = preflight_problems(config)
+    progress = _ProgressLines(sys.stderr)
+    progress(f"loaded {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages ({time.perf_counter() - loading:.1f} s)")
+    problems = preflight_problems(config, report=progress)
     if problems:
         raise ConfigError(problems, source=str(args.config))
     out_dir = args.out or Path("results") / args.config.stem
@@ -254,6 +257,18 @@ def verify(args) -> int:
     )
     sys.stdout.write(_summary_text(summaries, out_dir, runner.reused))
     return EXIT_OK
+
+
+class _ProgressLines:
+    """Status lines before the batch starts: one updating line on a terminal, plain lines elsewhere."""
+
+    def __init__(self, stream):
+        self.stream = stream
+        self.tty = hasattr(stream, "isatty") and stream.isatty()
+
+    def __call__(self, text: str) -> None:
+        self.stream.write(("\r\x1b[K" + text) if self.tty else text + "\n")
+        self.stream.flush()
 
 
 def list_pairs(args) -> int:

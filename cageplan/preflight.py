@@ -7,14 +7,26 @@ say), not a result: it is reported like any config error, with the pair.
 
 from __future__ import annotations
 
+import time
+from typing import Callable
+
 from .query import QuerySettings, check_start, resolve_tolerances
 from .world import CollisionWorld
 
 
-def preflight_problems(config) -> list[str]:
-    """Config-error messages for cages that cannot start at any separation."""
+def preflight_problems(config, report: Callable[[str], None] | None = None) -> list[str]:
+    """Config-error messages for cages that cannot start at any separation.
+
+    Parameters
+    ----------
+    config : Config
+    report : callable, optional
+        Receives one line per cage as it is checked: on a large mesh this is
+        the wait before the first query (collision structures are built here).
+    """
     problems = []
     for index, cage in enumerate(config.cages):
+        began = time.perf_counter()
         values = cage.separation.values if cage.search == "sweep" else (cage.separation.low, cage.separation.high)
         settings = QuerySettings(
             contact=cage.tolerances.contact,
@@ -33,4 +45,7 @@ def preflight_problems(config) -> list[str]:
         else:
             shown = ", ".join(f"{v:g}" for v in values)
             problems.append(f"cages[{index}] ({cage.name}): invalid_start at every separation ({shown}): {messages[0]}")
+        if report is not None:
+            verdict = "valid start" if start.ok else "no valid start"
+            report(f"preflight [{index + 1}/{len(config.cages)}] {cage.name}: {verdict} ({time.perf_counter() - began:.1f} s)")
     return problems
