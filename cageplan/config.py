@@ -689,6 +689,21 @@ def parse_yaml_text(text: str, source: str, limits: Limits = DEFAULT_LIMITS) -> 
     return data
 
 
+def _check_mapping_size(raw, source: str, limit: int = DEFAULT_LIMITS.yaml_nodes) -> None:
+    """A mapping given from Python is held to the YAML node limit too (shared objects count each time)."""
+    count, stack = 0, [raw]
+    while stack:
+        value = stack.pop()
+        count += 1
+        if count > limit:
+            raise ConfigError([f"top level: more than {limit} values, the limit of a config"], source=source)
+        if isinstance(value, dict):
+            stack.extend(value.keys())
+            stack.extend(value.values())
+        elif isinstance(value, (list, tuple)):
+            stack.extend(value)
+
+
 def _strict_loader_class():
     import yaml
 
@@ -794,17 +809,35 @@ def _check_expansion(root, limit: int, source: str) -> None:
     )
 
 
-def load_config(path) -> Config:
-    """Load and validate a configuration file.
+def load_config(source, base_dir=None) -> Config:
+    """Load and validate a configuration: a YAML file, or the same content as a mapping.
+
+    Parameters
+    ----------
+    source : path-like or dict
+        A YAML file, or a mapping with the file's keys (``units``,
+        ``objects``, ``cages``, ...).
+    base_dir : path-like, optional
+        Where relative file paths of a mapping are resolved (default: the
+        current folder). A file's paths are relative to the file.
 
     Raises
     ------
     ConfigError
         Listing every problem found.
     """
-    path = Path(path)
-    raw = read_yaml(path)
-    problems = Problems(path.parent.resolve())
+    if isinstance(source, dict):
+        import copy
+
+        raw = copy.deepcopy(source)
+        base = Path(base_dir if base_dir is not None else Path.cwd()).resolve()
+        path = base / "<mapping>"
+        _check_mapping_size(raw, str(path))
+    else:
+        path = Path(source)
+        raw = read_yaml(path)
+        base = path.parent.resolve()
+    problems = Problems(base)
     problems.mapping("", raw, TOP_KEYS, required=("objects", "cages"))
     units = problems.choice("units", raw.get("units", "m"), UNITS) or "m"
     planner = parse_planner(problems, "planner", raw.get("planner"), PlannerSettings())

@@ -109,6 +109,8 @@ def execute(job: QueryJob) -> dict:
         "min_clearance": None if result.min_clearance != result.min_clearance else result.min_clearance,
         "path_states": len(result.path),
         "path_length": result.path_length,
+        # the certified path itself (x, y, z, qw, qx, qy, qz per state), so that a viewer can replay it
+        "path": result.path.tolist() if result.verdict is Verdict.ESCAPED else None,
         "invalid_pairs": ";".join(result.invalid_pairs),
         "message": result.message,
         "soft_samples": None if hold is None else hold.samples,

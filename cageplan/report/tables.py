@@ -71,7 +71,8 @@ def write_summary(out_dir: Path, summaries, rows: list[dict], provenance: dict, 
         The batch's overview plot, relative to ``out_dir``.
     """
     out_dir = Path(out_dir)
-    write_csv(out_dir / "queries.csv", rows, QUERY_COLUMNS)
+    # the certified paths stay in queries.jsonl: a list of states is not a CSV cell
+    write_csv(out_dir / "queries.csv", [{k: v for k, v in row.items() if k != "path"} for row in rows], QUERY_COLUMNS)
     write_csv(out_dir / "summary.csv", [s.row() for s in summaries])
     (out_dir / "summary.json").write_text(json.dumps(summary_document(summaries, provenance), indent=2) + "\n")
     (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots, overview))
