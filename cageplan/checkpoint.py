@@ -184,11 +184,7 @@ class Checkpoint:
         existing = len(contents.rows) + len(contents.dropped)
         if not self.resume:
             if existing and not self.overwrite:
-                raise ConfigError(
-                    [f"--out: {self.path} already holds {len(contents.rows)} rows of an earlier run; "
-                     "rerun with --resume to continue it, or with --overwrite to start again"],
-                    source="command line",
-                )
+                raise _refusal(self.path, contents)
             self.path.write_text("")
         else:
             self.dropped = contents.dropped
@@ -228,6 +224,34 @@ class Checkpoint:
                 pass
             self._lock.close()  # closing the descriptor releases the flock
             self._lock = None
+
+
+def check_output(out_dir: Path, *, resume: bool, overwrite: bool) -> None:
+    """Refuse, before any work, an output folder that :class:`Checkpoint` would refuse.
+
+    The same checks run again when the batch opens the checkpoint (the
+    folder may change in between); this only saves a user the wait for
+    config loading and preflight before a predictable refusal. It reads,
+    never repairs.
+    """
+    probe = Checkpoint(out_dir, resume=resume, overwrite=overwrite)
+    _check_writable_folder(probe.out_dir)
+    probe._acquire_lock()
+    try:
+        if not resume and not overwrite:
+            contents = read_checkpoint(probe.path)
+            if contents.rows or contents.dropped:
+                raise _refusal(probe.path, contents)
+    finally:
+        probe._release_lock()
+
+
+def _refusal(path: Path, contents: CheckpointContents) -> ConfigError:
+    return ConfigError(
+        [f"--out: {path} already holds {len(contents.rows)} rows of an earlier run; "
+         "rerun with --resume to continue it, or with --overwrite to start again"],
+        source="command line",
+    )
 
 
 def _rewrite(path: Path, rows: list[dict]) -> None:

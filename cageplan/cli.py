@@ -74,7 +74,8 @@ def _parser() -> argparse.ArgumentParser:
         help=f"refuse batches of more than N queries (default {DEFAULT_LIMITS.queries})",
     )
     verify.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
-    verify.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)")
+    verify.add_argument("-v", "--verbose", action="count", default=0, help="a line per query (-vv: debug log too)")
+    verify.add_argument("-q", "--quiet", action="store_true", help="no progress output")
     pairs = sub.add_parser("pairs", help="list the antipodal element pairs of a mesh's convex hull")
     pairs.add_argument("mesh", type=Path, help="mesh file (STL, OBJ, PLY, ...)")
     pairs.add_argument("--scale", type=_finite_float, default=1.0, help="uniform scale applied to the mesh")
@@ -213,7 +214,9 @@ def verify(args) -> int:
     from .errors import ConfigError
     from .preflight import preflight_problems
     from .report.outputs import write_outputs
-    from .runner import Runner, default_workers
+    from .checkpoint import check_output
+    from .progress import NORMAL, QUIET, VERBOSE
+    from .runner import Runner, check_query_budget, default_workers
 
     if args.workers is not None and args.workers < 1:
         raise ConfigError([f"--workers: must be >= 1, got {args.workers}"], source="command line")
@@ -224,14 +227,16 @@ def verify(args) -> int:
         )
     if args.resume and args.overwrite:
         raise ConfigError(["--overwrite: not used with --resume (one keeps the rows, the other empties them)"], source="command line")
+    out_dir = args.out or Path("results") / args.config.stem
+    check_output(out_dir, resume=args.resume, overwrite=args.overwrite)
     loading = time.perf_counter()
     config = load_config(args.config)
-    progress = _ProgressLines(sys.stderr)
+    progress = _ProgressLines(None if args.quiet else sys.stderr)
     progress(f"loaded {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages ({time.perf_counter() - loading:.1f} s)")
+    check_query_budget(config, args.max_queries or DEFAULT_LIMITS.queries)  # before preflight's geometry
     problems = preflight_problems(config, report=progress)
     if problems:
         raise ConfigError(problems, source=str(args.config))
-    out_dir = args.out or Path("results") / args.config.stem
     workers = args.workers or default_workers()
     started = time.time()
     runner = Runner(
@@ -243,6 +248,7 @@ def verify(args) -> int:
         scheduler=args.scheduler,
         overwrite=args.overwrite,
         max_queries=args.max_queries or DEFAULT_LIMITS.queries,
+        verbosity=QUIET if args.quiet else VERBOSE if args.verbose else NORMAL,
     )
     summaries, rows = runner.run()
     write_outputs(
@@ -255,7 +261,7 @@ def verify(args) -> int:
         plots=not args.no_plots,
         resumed=runner.reused,
     )
-    sys.stdout.write(_summary_text(summaries, out_dir, runner.reused))
+    sys.stdout.write(_summary_text(summaries, out_dir, runner.reused, config.lengths))
     return EXIT_OK
 
 
@@ -267,6 +273,8 @@ class _ProgressLines:
         self.tty = hasattr(stream, "isatty") and stream.isatty()
 
     def __call__(self, text: str) -> None:
+        if self.stream is None:
+            return
         self.stream.write(("\r\x1b[K" + text) if self.tty else text + "\n")
         self.stream.flush()
 
@@ -349,12 +357,11 @@ def list_holes(args) -> int:
     return EXIT_OK
 
 
-def _summary_text(summaries, out_dir: Path, reused: int) -> str:
-    def cell(value):
-        return "-" if value is None else f"{value:.6g}"
-
+def _summary_text(summaries, out_dir: Path, reused: int, lengths) -> str:
+    cell = lengths.number
     soft = any(s.soft_contact_max is not None for s in summaries)  # caging-based grasps: show how far they hold
-    lines = [f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}" + (f" {'grasp_max':>10}" if soft else "")]
+    lines = [f"lengths in {lengths.display}",
+             f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}" + (f" {'grasp_max':>10}" if soft else "")]
     for s in summaries:
         lines.append(
             f"{s.cage:<28} {s.object:<14} {cell(s.caged_max):>10} {cell(s.escape_min):>10} {s.queries:>7}"

@@ -185,6 +185,14 @@ class Config:
     cages: tuple
     raw: dict = field(repr=False, default_factory=dict)
     files: dict = field(default_factory=dict)  #: every file the config read: path -> sha256
+    display_units: str = "mm"  #: the unit people read lengths in (CSV and JSON keep ``units``)
+
+    @property
+    def lengths(self):
+        """How this config's lengths are shown (:class:`~cageplan.units.LengthDisplay`)."""
+        from .units import LengthDisplay
+
+        return LengthDisplay.for_config(self.units, self.display_units)
 
 
 # --------------------------------------------------------------------------
@@ -601,7 +609,7 @@ def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_
 # Top level
 # --------------------------------------------------------------------------
 #: ``definitions`` is free-form and ignored: a place for YAML anchors (&name) to reuse.
-TOP_KEYS = ("units", "planner", "tolerances", "definitions", "objects", "cages")
+TOP_KEYS = ("units", "display_units", "planner", "tolerances", "definitions", "objects", "cages")
 COMMON_CAGE_KEYS = (
     "name",
     "type",
@@ -840,6 +848,7 @@ def load_config(source, base_dir=None) -> Config:
     problems = Problems(base)
     problems.mapping("", raw, TOP_KEYS, required=("objects", "cages"))
     units = problems.choice("units", raw.get("units", "m"), UNITS) or "m"
+    display_units = problems.choice("display_units", raw.get("display_units", "mm"), UNITS) or "mm"
     planner = parse_planner(problems, "planner", raw.get("planner"), PlannerSettings())
     tolerances = parse_tolerances(problems, "tolerances", raw.get("tolerances"), ToleranceSettings())
 
@@ -869,7 +878,15 @@ def load_config(source, base_dir=None) -> Config:
             cages.append(cage)
     if problems.items:
         raise ConfigError(problems.items, source=str(path))
-    return Config(path=path, units=units, objects=objects, cages=tuple(cages), raw=raw, files=dict(problems.files))
+    return Config(
+        path=path,
+        units=units,
+        objects=objects,
+        cages=tuple(cages),
+        raw=raw,
+        files=dict(problems.files),
+        display_units=display_units,
+    )
 
 
 def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolerances) -> CageSpec | None:

@@ -22,6 +22,7 @@ from .checkpoint import ROWS_FILE, Checkpoint, key_of, read_rows, row_key  # noq
 from .cluster import ClusterPool
 from .errors import CageplanError, ConfigError
 from .limits import DEFAULT_LIMITS
+from .progress import NORMAL, BatchProgress
 from .query import QuerySettings, Verdict, run_query
 from .search import make_search, separation_verdict, summarize
 from .soft import has_soft_parts, soft_hold
@@ -127,41 +128,6 @@ def _execute_in_worker(job: QueryJob) -> dict:
         raise RuntimeError(f"query {job.cage} s={job.separation} trial={job.trial} failed: {exc}") from None
 
 
-class Progress:
-    """Progress of a batch on a text stream (one updating line on a terminal)."""
-
-    def __init__(self, stream, total_hint: int):
-        self.stream = stream
-        self.done = 0
-        self.total = total_hint
-        self.began = time.perf_counter()
-        self.tty = bool(stream is not None and hasattr(stream, "isatty") and stream.isatty())
-
-    def add_total(self, count: int) -> None:
-        self.total += count
-
-    def update(self, row: dict, reused: bool = False) -> None:
-        self.done += 1
-        if self.stream is None:
-            return
-        elapsed = time.perf_counter() - self.began
-        text = (
-            f"[{self.done}/{self.total} {elapsed:6.1f}s] {row['cage']} s={row['separation']:.6g} "
-            f"trial {row['trial']} {row['planner']}: {row['verdict']}"
-            + (" (resumed)" if reused else f" ({float(row['time_s']):.2f} s)")
-        )
-        if self.tty:
-            self.stream.write("\r\x1b[K" + text)
-        else:
-            self.stream.write(text + "\n")
-        self.stream.flush()
-
-    def close(self) -> None:
-        if self.tty and self.stream is not None:
-            self.stream.write("\n")
-            self.stream.flush()
-
-
 class Runner:
     """Runs every cage of a config.
 
@@ -173,6 +139,8 @@ class Runner:
     resume : bool
         Reuse rows of ``queries.jsonl`` whose keys match.
     progress : text stream or None
+    verbosity : int
+        ``progress.QUIET``, ``NORMAL`` (a bar, or a line per tenth) or ``VERBOSE`` (a line per query too).
     scheduler : str or None
         Address of a dask.distributed scheduler: the queries run on its
         workers instead of a local pool (:class:`~cageplan.cluster.ClusterPool`).
@@ -188,6 +156,7 @@ class Runner:
         scheduler: str | None = None,
         overwrite: bool = False,
         max_queries: int = DEFAULT_LIMITS.queries,
+        verbosity: int = NORMAL,
     ):
         self.config = config
         self.out_dir = Path(out_dir)
@@ -196,6 +165,7 @@ class Runner:
         self.overwrite = overwrite
         self.max_queries = max_queries
         self.progress_stream = progress
+        self.verbosity = verbosity
         self.scheduler = scheduler
         self.reused = 0
         self.foreign = 0
@@ -222,11 +192,31 @@ class Runner:
             return self._run(checkpoint)
 
     def _run(self, checkpoint: Checkpoint) -> tuple[list, list[dict]]:
-        done = checkpoint.done
         searches = {cage.name: make_search(cage) for cage in self.config.cages}
         cages = {cage.name: cage for cage in self.config.cages}
         collected: dict[str, list[dict]] = {name: [] for name in cages}
-        progress = Progress(self.progress_stream, 0)
+        progress = BatchProgress(
+            self.progress_stream,
+            self.config.lengths,
+            self.verbosity,
+            total=sum(query_upper_bound(cage) for cage in self.config.cages),
+        )
+        self.progress = progress
+        try:
+            self._loop(checkpoint, searches, cages, collected, progress)
+        finally:
+            progress.close()  # a live bar must give the terminal back, whatever stopped the batch
+        order = {cage.name: i for i, cage in enumerate(self.config.cages)}
+        rows = sorted(
+            (row for name in cages for row in collected[name]),
+            key=lambda r: (order[r["cage"]], float(r["separation"]), int(r["trial"])),
+        )
+        summaries = [summarize(cage, self.config.units, collected[cage.name]) for cage in self.config.cages]
+        return summaries, rows
+
+    def _loop(self, checkpoint, searches, cages, collected, progress) -> None:
+        """Rounds of jobs until every search is done: each round is the searches' next separations."""
+        done = checkpoint.done
         pool_context = ClusterPool(self.scheduler) if self.scheduler else _Pool(self.workers)
         with pool_context as pool:
             while True:
@@ -238,7 +228,6 @@ class Runner:
                 ]
                 if not jobs:
                     break
-                progress.add_total(len(jobs))
                 batch: dict[tuple, dict] = {}
                 todo = []
                 for job in jobs:
@@ -259,14 +248,7 @@ class Runner:
                     by_cage.setdefault((job.cage, job.separation), []).append(Verdict(batch[job.key]["verdict"]))
                 for (name, separation), verdicts in by_cage.items():
                     searches[name].record(separation, separation_verdict(verdicts))
-        progress.close()
-        order = {cage.name: i for i, cage in enumerate(self.config.cages)}
-        rows = sorted(
-            (row for name in cages for row in collected[name]),
-            key=lambda r: (order[r["cage"]], float(r["separation"]), int(r["trial"])),
-        )
-        summaries = [summarize(cage, self.config.units, collected[cage.name]) for cage in self.config.cages]
-        return summaries, rows
+        progress.set_total(progress.counts.done)
 
 
 #: Modules the fork server imports once, so that each forked query starts warm.

@@ -160,7 +160,7 @@ def test_a_batch_over_the_query_limit_is_refused_before_any_work(tmp_path, capsy
     path = ball_config(tmp_path, values="0.03, 0.031, 0.032")
     out = tmp_path / "out"
     assert main(["verify", str(path), "--out", str(out), "--max-queries", "2"]) == 2
-    assert capsys.readouterr().err == (
+    assert capsys.readouterr().err.endswith(
         f"error: {path}: 1 configuration error\n"
         "  batch: up to 3 queries, more than the limit of 2 (cages[0] (pins): 3); raise it with --max-queries if you mean it\n"
     )

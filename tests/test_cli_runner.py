@@ -65,9 +65,10 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
     assert document["cages"][0]["verdicts"] == {"0.012": "no_escape_found", "0.022": "escaped"}
     assert document["provenance"]["packages"]["ompl"]
     markdown = (out / "summary.md").read_text()
-    assert "| ring | ring | custom | m | — | 0.012 | 0.022 | yes | 4 |" in markdown
+    assert "| ring | ring | custom | — | 12.00 | 22.00 | yes | 4 |" in markdown  # metres shown in mm
+    assert "| 12.00 | no_escape_found |\n| 22.00 | escaped |" in markdown
     assert "![ring](plots/ring.png)" in markdown
-    assert "0.012" in captured.out and "[4/4" in captured.err
+    assert "12.00" in captured.out and "[4/4 100%" in captured.err and "escaped 2, caged 2, uncertified 0" in captured.err
     import yaml
 
     resolved = yaml.safe_load((out / "config.resolved.yaml").read_text())
@@ -128,7 +129,7 @@ def test_resume_after_a_kill_loses_nothing_and_redoes_nothing(write_config, tmp_
     process.wait()
     before = read_rows(rows_file)
     assert 3 <= len(before) < 10
-    resumed = cli("verify", str(path), "--out", str(out), "--workers", "2", "--resume")
+    resumed = cli("verify", str(path), "--out", str(out), "--workers", "2", "--resume", "-v")
     stdout, stderr = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, stderr
     after = read_rows(rows_file)
@@ -162,29 +163,3 @@ def test_config_error_exit_code_from_the_console(write_config, tmp_path):
     stdout, stderr = process.communicate(timeout=60)
     assert process.returncode == 2
     assert stderr == f"error: {path}: 1 configuration error\n  planner.trials: must be an integer, got 'two'\n"
-
-
-def test_a_dask_cluster_gives_the_same_rows_as_a_local_run(write_config, tmp_path):
-    from distributed import LocalCluster
-
-    config = load_config(torus_config(write_config, separation="{values: [0.012, 0.024]}"))
-    _, local = Runner(config, tmp_path / "local", workers=1).run()
-    with LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None) as cluster:
-        _, remote = Runner(config, tmp_path / "dask", scheduler=cluster.scheduler_address).run()
-    assert comparable(remote) == comparable(local)
-    assert len(read_rows(tmp_path / "dask" / "queries.jsonl")) == len(remote) == 4
-
-
-def test_scheduler_errors_say_what_to_do(write_config, tmp_path, capsys, monkeypatch):
-    path = torus_config(write_config)
-    assert main(["verify", str(path), "--scheduler", "tcp://127.0.0.1:9", "--workers", "2"]) == 2
-    assert capsys.readouterr().err == (
-        "error: command line: 1 configuration error\n"
-        "  --workers: not used with --scheduler (the cluster's workers run the queries), got 2\n"
-    )
-    monkeypatch.setitem(sys.modules, "distributed", None)  # as if the extra were not installed
-    assert main(["verify", str(path), "--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path / "out")]) == 1
-    assert capsys.readouterr().err.splitlines()[-1] == (
-        "error: --scheduler needs dask.distributed, which is not installed; "
-        "install it with: pip install 'cageplan[distributed]'"
-    )

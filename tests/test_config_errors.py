@@ -34,7 +34,10 @@ def run_cli(path, capsys, tmp_path):
 
 
 def error_lines(err: str) -> list[str]:
-    return [line.strip() for line in err.splitlines()[1:]]
+    """The problems listed under the ``error:`` line (progress lines may come before it)."""
+    lines = err.splitlines()
+    head = next(i for i, line in enumerate(lines) if line.startswith("error: "))
+    return [line.strip() for line in lines[head + 1:]]
 
 
 def problems_of(text, write_config) -> list[str]:
@@ -62,7 +65,7 @@ def test_unknown_key_with_did_you_mean(write_config, capsys, tmp_path):
 
 def test_unknown_key_without_close_match_lists_the_keys(write_config):
     problems = problems_of(PINS.replace("units: m", "units: m\ncolour: red"), write_config)
-    assert problems == ["colour: unknown key; expected one of: units, planner, tolerances, definitions, objects, cages"]
+    assert problems == ["colour: unknown key; expected one of: units, display_units, planner, tolerances, definitions, objects, cages"]
 
 
 def test_missing_mesh_file(write_config, capsys, tmp_path):
@@ -146,7 +149,7 @@ def test_every_error_is_collected_before_exiting(write_config, capsys, tmp_path)
     assert code == 2
     assert err.splitlines()[0].endswith("4 configuration errors")
     assert error_lines(err) == [
-        "planner.trials: must be >= 1, got 0",
+        "planner.trials: must be an integer from 1 to 1000, got 0",
         "objects.ball.primitive.radius: must be > 0, got -1",
         "cages[0].object: unknown object 'bal'; did you mean 'ball'?",
         "cages[0].separation.step: must be > 0, got 0",

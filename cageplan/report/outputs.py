@@ -81,6 +81,6 @@ def write_outputs(
         if len(summaries) > 1:
             overview = (Path("plots") / "overview.png").as_posix()
             plot_overview(summaries, out_dir / overview)
-    write_summary(out_dir, summaries, rows, info, plot_paths, overview)
+    write_summary(out_dir, summaries, rows, info, plot_paths, overview, config.lengths)
     (out_dir / "config.resolved.yaml").write_text(yaml.safe_dump(resolved_config(config), sort_keys=False))
     (out_dir / "provenance.json").write_text(json.dumps(info, indent=2) + "\n")

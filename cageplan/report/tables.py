@@ -7,6 +7,8 @@ import json
 import math
 from pathlib import Path
 
+from ..units import LengthDisplay
+
 #: Leading columns of queries.csv (DESIGN §8); the rest follow in row order.
 QUERY_COLUMNS = (
     "cage",
@@ -60,7 +62,9 @@ def summary_document(summaries, provenance: dict) -> dict:
     }
 
 
-def write_summary(out_dir: Path, summaries, rows: list[dict], provenance: dict, plots: dict, overview: str | None = None) -> None:
+def write_summary(
+    out_dir: Path, summaries, rows: list[dict], provenance: dict, plots: dict, overview: str | None = None, lengths=None
+) -> None:
     """Write ``queries.csv``, ``summary.csv``, ``summary.json`` and ``summary.md``.
 
     Parameters
@@ -69,13 +73,15 @@ def write_summary(out_dir: Path, summaries, rows: list[dict], provenance: dict, 
         cage name -> list of plot paths relative to ``out_dir``.
     overview : str or None
         The batch's overview plot, relative to ``out_dir``.
+    lengths : LengthDisplay, optional
+        How ``summary.md`` shows lengths (CSV and JSON keep full precision).
     """
     out_dir = Path(out_dir)
     # the certified paths stay in queries.jsonl: a list of states is not a CSV cell
     write_csv(out_dir / "queries.csv", [{k: v for k, v in row.items() if k != "path"} for row in rows], QUERY_COLUMNS)
     write_csv(out_dir / "summary.csv", [s.row() for s in summaries])
     (out_dir / "summary.json").write_text(json.dumps(summary_document(summaries, provenance), indent=2) + "\n")
-    (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots, overview))
+    (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots, overview, lengths))
 
 
 def _md(value) -> str:
@@ -83,7 +89,10 @@ def _md(value) -> str:
     return text if text else "—"
 
 
-def markdown(summaries, provenance: dict, plots: dict, overview: str | None = None) -> str:
+def markdown(summaries, provenance: dict, plots: dict, overview: str | None = None, lengths=None) -> str:
+    units = summaries[0].units if summaries else "m"
+    length = lengths or LengthDisplay.for_config(units)
+    shown = length.number
     lines = [
         f"# Escape distances: {provenance.get('config', '')}",
         "",
@@ -95,14 +104,16 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
     bounded = any("analytic_caged_max" in s.analytic for s in summaries)
     extra = " analytic_caged_max |" if bounded else ""
     lines += [
-        "| cage | object | type | units | contact_separation | caged_max | escape_min | monotone | queries | time_s |" + extra,
-        "|---|---|---|---|---|---|---|---|---|---|" + ("---|" if bounded else ""),
+        f"Lengths in {length.display} (full precision, in {units}, in summary.csv and summary.json).",
+        "",
+        "| cage | object | type | contact_separation | caged_max | escape_min | monotone | queries | time_s |" + extra,
+        "|---|---|---|---|---|---|---|---|---|" + ("---|" if bounded else ""),
     ]
     for s in summaries:
         lines.append(
-            f"| {s.cage} | {s.object} | {s.type} | {s.units} | {_md(s.contact_separation)} | {_md(s.caged_max)} | "
-            f"{_md(s.escape_min)} | {'yes' if s.monotone else 'no'} | {s.queries} | {s.time_s:.2f} |"
-            + (f" {_md(s.analytic.get('analytic_caged_max'))} |" if bounded else "")
+            f"| {s.cage} | {s.object} | {s.type} | {shown(s.contact_separation)} | {shown(s.caged_max)} | "
+            f"{shown(s.escape_min)} | {'yes' if s.monotone else 'no'} | {s.queries} | {s.time_s:.2f} |"
+            + (f" {shown(s.analytic.get('analytic_caged_max'))} |" if bounded else "")
         )
     if overview:
         lines += ["", f"![escape distances of every cage]({overview})"]
@@ -135,14 +146,14 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
                 f"no pose sampled in the caged component was loose (evidence from samples, like `caged_max`)."
             )
         if s.soft_holds:
-            lines += ["", "| separation | verdict | loose / sampled poses |", "|---|---|---|"]
+            lines += ["", f"| separation ({length.display}) | verdict | loose / sampled poses |", "|---|---|---|"]
             for sep, verdict in s.verdicts.items():
                 loose, samples = s.soft_holds.get(sep, (None, None))
                 cell = "—" if samples is None else f"{loose} / {samples}"
-                lines.append(f"| {sep:.6g} | {verdict.value} | {cell} |")
+                lines.append(f"| {shown(sep)} | {verdict.value} | {cell} |")
         else:
-            lines += ["", "| separation | verdict |", "|---|---|"]
-            lines += [f"| {sep:.6g} | {verdict.value} |" for sep, verdict in s.verdicts.items()]
+            lines += ["", f"| separation ({length.display}) | verdict |", "|---|---|"]
+            lines += [f"| {shown(sep)} | {verdict.value} |" for sep, verdict in s.verdicts.items()]
         for plot in plots.get(s.cage, []):
             lines += ["", f"![{s.cage}]({plot})"]
     lines.append("")
