@@ -8,9 +8,13 @@ centred at the origin with their axis along local z, as FCL defines them
 
 from __future__ import annotations
 
+import functools
+import logging
 from dataclasses import dataclass, field
 
 import numpy as np
+
+log = logging.getLogger(__name__)
 
 #: Parameters of each primitive type: name -> number of values (1 = scalar).
 PRIMITIVE_PARAMS: dict[str, dict[str, int]] = {
@@ -21,6 +25,9 @@ PRIMITIVE_PARAMS: dict[str, dict[str, int]] = {
     "cone": {"radius": 1, "height": 1},
     "torus": {"major_radius": 1, "minor_radius": 1},
 }
+
+#: Hull size above which a mesh's oriented box is computed from a subset of its hull vertices.
+OBB_HULL_VERTICES = 4000
 
 #: Sections used when a torus (which FCL lacks) is meshed. Vertices lie on
 #: the exact surface; with tube sections divisible by 4 the mesh's lowest and
@@ -161,6 +168,10 @@ class Shape:
         Used to choose a default motion-checking resolution. For meshes it is
         the smallest extent of the oriented bounding box, which is an upper
         bound of the true thinnest section: certification covers the rest.
+        The box is computed once per shape and travels with it when pickled:
+        trimesh's exact box is quadratic in the hull's size (88 s for a
+        160k-vertex hull), so a hull of more than ``OBB_HULL_VERTICES``
+        vertices is boxed from an evenly spaced subset of them.
         """
         p = dict(self.params)
         if self.kind == "box":
@@ -173,8 +184,29 @@ class Shape:
             return 2 * p["radius"]
         if self.kind == "torus":
             return 2 * p["minor_radius"]
-        extents = self.to_trimesh().bounding_box_oriented.primitive.extents
+        return self._mesh_thinnest
+
+    @functools.cached_property
+    def _mesh_thinnest(self) -> float:
+        import trimesh
+
+        mesh = self.to_trimesh()
+        hull = mesh.convex_hull.vertices
+        if len(hull) <= OBB_HULL_VERTICES:
+            extents = mesh.bounding_box_oriented.primitive.extents
+        else:
+            order = np.lexsort(hull.T[::-1])  # a subset that does not depend on the hull's vertex order
+            subset = hull[order[:: int(np.ceil(len(hull) / OBB_HULL_VERTICES))]]
+            _, extents = trimesh.bounds.oriented_bounds(subset)
         return float(min(extents))
+
+    def __reduce__(self):
+        # A trimesh pickles its caches too (normals, adjacency, an oriented box): 224 MB for a 328k-face mesh
+        # against 12 MB of vertices and faces. Jobs carry shapes to every worker process: send only the geometry.
+        mesh = None
+        if self.mesh is not None:
+            mesh = (np.asarray(self.mesh.vertices, dtype=np.float64), np.asarray(self.mesh.faces, dtype=np.int64))
+        return (_rebuild_shape, (self.kind, self.params, mesh, self.pieces, self.source, self.__dict__.get("_mesh_thinnest")))
 
     # -- transformations ----------------------------------------------------
     def translated(self, offset) -> "Shape":
@@ -195,11 +227,19 @@ class Shape:
     def offset(self, distance: float) -> "Shape":
         """The shape grown (``distance > 0``) or eroded (``distance < 0``) by ``|distance|``.
 
-        The result always *contains* the exact offset set: it is exact for
-        spheres, capsules, boxes, cylinders and tori, and a scaled copy for
-        cones. Meshes are moved along vertex normals, which is approximate at
-        sharp features (certification sees the same approximation; the
-        offsets used are tiny against any feature).
+        Primitives: the result *contains* the exact offset set. It is exact
+        for spheres, capsules, boxes, cylinders and tori, and a scaled copy
+        for cones.
+
+        Meshes (and the mesh of a convex decomposition): every vertex moves
+        inside the cone of its incident faces (:func:`~cageplan.geometry.erosion.cone_offset`).
+        Eroding by ``δ = -distance``, every face moves inward by between
+        ``κ δ`` and ``δ`` and no point moves farther than ``δ``; the eroded
+        solid lies inside the object while ``δ`` is below the mesh's local
+        feature size (assumption (A) of :mod:`cageplan.geometry.erosion`,
+        which also derives the bounds). Growing, every face moves outward by
+        at least ``δ``. The mesh may gain vertices (non-manifold vertices are
+        split).
         """
         if distance == 0:
             return self
@@ -222,10 +262,32 @@ class Shape:
             return Shape.primitive("cone", radius=r * scale, height=h * scale)
         if self.kind == "torus":
             return Shape.primitive("torus", major_radius=p["major_radius"], minor_radius=p["minor_radius"] + d)
-        mesh = self.mesh.copy()
-        mesh.vertices = mesh.vertices + d * mesh.vertex_normals
+        mesh = _cone_offset_mesh(self.mesh, d, self.source)
         pieces = tuple(ConvexPiece(_offset_convex(piece.vertices, d), piece.faces) for piece in self.pieces)
         return Shape(kind=self.kind, mesh=mesh, pieces=pieces, source=f"{self.source} ({d:+g})")
+
+
+def _cone_offset_mesh(mesh, distance: float, source: str):
+    """A trimesh offset by :func:`~cageplan.geometry.erosion.cone_offset`."""
+    import trimesh
+
+    from .erosion import cone_offset
+
+    result = cone_offset(mesh.vertices, mesh.faces, distance)
+    log.debug("%s offset by %+g: kappa %.3g", source, distance, result.kappa)
+    return trimesh.Trimesh(vertices=result.vertices, faces=result.faces, process=False)
+
+
+def _rebuild_shape(kind, params, mesh, pieces, source, thinnest=None) -> Shape:
+    """Unpickle a :class:`Shape` from its geometry (see ``Shape.__reduce__``)."""
+    if mesh is not None:
+        import trimesh
+
+        mesh = trimesh.Trimesh(vertices=mesh[0], faces=mesh[1], process=False)
+    shape = Shape(kind=kind, params=params, mesh=mesh, pieces=pieces, source=source)
+    if thinnest is not None:
+        shape.__dict__["_mesh_thinnest"] = thinnest  # what cached_property would have stored
+    return shape
 
 
 def _offset_convex(vertices: np.ndarray, distance: float) -> np.ndarray:
