@@ -17,7 +17,7 @@ from cageplan.arm.ik import IKTarget, dls_ik
 from cageplan.arm.plan import RingPlan, _caged_max, load_plans
 from cageplan.arm.robot import load_robot
 from cageplan.config import load_config
-from cageplan.escape import seed_process
+from cageplan.planning import seed_process
 from cageplan.geometry.transforms import pose_matrix
 
 

@@ -6,7 +6,7 @@ Target: under 0.3 s. Each planner runs 10 queries with different seeds.
 from __future__ import annotations
 
 from _common import median, report, scenes
-from cageplan.escape import seed_process
+from cageplan.planning import seed_process
 from cageplan.query import QuerySettings, Verdict, run_query
 
 
@@ -17,7 +17,7 @@ def main() -> None:
     for planner in ("RRT", "RRTConnect", "KPIECE1"):
         times, escaped = [], 0
         for seed in range(1, 11):
-            result = run_query(scene, QuerySettings(planner=planner, time_limit=5.0, seed=seed))
+            result = run_query(scene, QuerySettings(planner=planner, time_limit=5.0, seed=seed, probes=False))
             escaped += result.verdict is Verdict.ESCAPED
             times.append(result.time_s)
         figures[f"{planner}_median_s"] = round(median(times), 4)

@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 from _common import report, scenes
-from cageplan.escape import EscapeProblem, plan_escape, seed_process
+from cageplan.planning import EscapeProblem, plan_escape, seed_process
 from cageplan.query import QuerySettings, resolve_tolerances
 from cageplan.world import CollisionWorld
 

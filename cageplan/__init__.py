@@ -1,7 +1,45 @@
 """cageplan: certified caging verification with OMPL and FCL.
 
-Heavy modules (OMPL, FCL, trimesh) are imported lazily by the modules that
-need them, so ``cageplan --help`` stays fast.
+The public API (see the README's "Python API" and :mod:`cageplan.api`):
+
+- records: :class:`Shape`, :class:`Body`, :class:`Scene`, :class:`QuerySettings`,
+  :class:`EscapeResult`, :class:`Verdict`, :class:`BatchResult`;
+- :func:`escape` (one certified query), :func:`load_config` (a file or a
+  mapping), :func:`verify` (a whole batch, as ``cageplan verify``);
+- errors: :class:`CageplanError` and its subclasses.
+
+Heavy modules (OMPL, FCL, trimesh) load on first use of a name, so
+``cageplan --help`` stays fast.
 """
 
+from .errors import CageplanError, ConfigError, GeometryError, PlannerError, PlanningFailure
+
 __version__ = "0.1.0"
+
+#: Public name -> the module that defines it (imported on first use).
+_LAZY = {
+    "Shape": "cageplan.geometry.shapes",
+    "Body": "cageplan.scene",
+    "Scene": "cageplan.scene",
+    "QuerySettings": "cageplan.query",
+    "EscapeResult": "cageplan.query",
+    "Verdict": "cageplan.query",
+    "Finder": "cageplan.query",
+    "load_config": "cageplan.config",
+    "escape": "cageplan.api",
+    "verify": "cageplan.api",
+    "default_settings": "cageplan.api",
+    "BatchResult": "cageplan.api",
+}
+
+__all__ = sorted(_LAZY) + ["CageplanError", "ConfigError", "GeometryError", "PlannerError", "PlanningFailure"]
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'cageplan' has no attribute {name!r}")

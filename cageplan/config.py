@@ -21,7 +21,7 @@ from .errors import ConfigError, GeometryError
 from .limits import DEFAULT_LIMITS, SEED_RANGE, Limits
 from .geometry.shapes import PRIMITIVE_PARAMS, Shape
 from .geometry.transforms import pose_matrix, quat_to_matrix, rpy_to_matrix
-from .planners import DEFAULT_PORTFOLIO, check_planner_name
+from .planners import DEFAULT_PORTFOLIO, DEFAULT_PROBES, DEFAULT_SEED, DEFAULT_TIME_LIMIT, DEFAULT_TRIALS, check_planner_name
 
 UNITS = ("m", "mm")
 SEARCH_METHODS = ("sweep", "bisect")
@@ -58,12 +58,12 @@ class PlannerSettings:
     """
 
     names: tuple = DEFAULT_PORTFOLIO
-    time_limit: float = 1.0
+    time_limit: float = DEFAULT_TIME_LIMIT
     checks: int | None = None
-    trials: int = 3
-    seed: int = 1
+    trials: int = DEFAULT_TRIALS
+    seed: int = DEFAULT_SEED
     resolution: float | None = None
-    probes: bool = True
+    probes: bool = DEFAULT_PROBES
 
 
 @dataclass(frozen=True)

@@ -63,6 +63,11 @@ UNSUPPORTED = {
 #: KPIECE1 stays in because a prototype here found it alone on the real
 #: scissors scan (DESIGN §3).
 DEFAULT_PORTFOLIO = ("RRT", "KPIECE1", "RRTConnect")
+#: The other planning defaults, shared by the config (``PlannerSettings``) and the API (``QuerySettings``).
+DEFAULT_TIME_LIMIT = 1.0
+DEFAULT_TRIALS = 3
+DEFAULT_SEED = 1
+DEFAULT_PROBES = True
 
 
 def check_planner_name(name: str) -> str | None:

@@ -10,8 +10,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .certify import certify_path
-from .escape import EscapeProblem, PlanStatus, plan_escape
+from .planning import EscapeProblem, PlanStatus, plan_escape
 from .geometry.transforms import matrix_to_quat
+from .planners import DEFAULT_PORTFOLIO, DEFAULT_PROBES, DEFAULT_SEED, DEFAULT_TIME_LIMIT
 from .probes import run_probes
 from .scene import Scene
 from .tolerances import DEFAULT_TOLERANCES, Tolerances
@@ -38,6 +39,9 @@ class Verdict(enum.Enum):
 class QuerySettings:
     """Budget and tolerances of one query, in scene units (``None``: derived from the scene).
 
+    The defaults are those of the first trial that ``verify`` runs at a
+    separation (:mod:`cageplan.planners` holds them for both).
+
     Attributes
     ----------
     planner : str
@@ -52,15 +56,15 @@ class QuerySettings:
         Try the straight-line escape probes before planning.
     """
 
-    planner: str = "RRTConnect"
-    time_limit: float = 1.0
+    planner: str = DEFAULT_PORTFOLIO[0]
+    time_limit: float = DEFAULT_TIME_LIMIT
     max_checks: int | None = None
-    seed: int = 1
+    seed: int = DEFAULT_SEED
     resolution: float | None = None
     contact: float | None = None
     margin: float | None = None
     clearance_floor: float | None = None
-    probes: bool = False
+    probes: bool = DEFAULT_PROBES
 
 
 class Finder(enum.Enum):

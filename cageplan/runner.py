@@ -81,7 +81,7 @@ def jobs_for(cage, separation: float) -> list[QueryJob]:
 
 def execute(job: QueryJob) -> dict:
     """Run one job and return its row (runs inside a worker process)."""
-    from .escape import seed_process
+    from .planning import seed_process
 
     seed_process(job.seed)
     result = run_query(job.scene, job.settings)
@@ -252,7 +252,7 @@ class Runner:
 
 
 #: Modules the fork server imports once, so that each forked query starts warm.
-PRELOAD = ["cageplan.runner", "cageplan.escape", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"]
+PRELOAD = ["cageplan.runner", "cageplan.planning", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"]
 
 
 def _quiet_worker() -> None:

@@ -13,7 +13,7 @@ SCISSORS_SCAN = REPO / "objects" / "ycb_scissors" / "scissors.stl"
 @pytest.fixture(scope="session", autouse=True)
 def _seed_ompl():
     """Seed OMPL once for in-process queries (the runner seeds each query's own process)."""
-    from cageplan.escape import seed_process
+    from cageplan.planning import seed_process
 
     seed_process(12345)
 

@@ -5,7 +5,7 @@ import pytest
 
 from cageplan.certify import certify_path, interpolate
 from cageplan.errors import PlannerError
-from cageplan.escape import EscapeProblem, PlanStatus, plan_escape, space_information, to_state
+from cageplan.planning import EscapeProblem, PlanStatus, plan_escape, space_information, to_state
 from cageplan.planners import make_planner
 
 START = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
@@ -46,7 +46,7 @@ def test_closed_shell_gives_no_escape():
 BUDGET_RUN = """
 import sys
 import numpy as np
-from cageplan.escape import EscapeProblem, plan_escape, seed_process
+from cageplan.planning import EscapeProblem, plan_escape, seed_process
 
 def is_valid(position, quat):  # a closed shell around the start
     return not 0.5 <= float(np.linalg.norm(position)) <= 0.6
