@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import Problems, parse_shape, read_yaml
+from .schema import Problems, parse_shape, read_yaml
 from .errors import ConfigError
 from .geometry.effector_shapes import EFFECTOR_KINDS, effector_shape
 from .geometry.shapes import Shape

@@ -14,13 +14,12 @@ import math
 import multiprocessing
 import os
 import sys
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
 from .checkpoint import ROWS_FILE, Checkpoint, key_of, read_rows, row_key  # noqa: F401  (re-exported)
 from .cluster import ClusterPool
-from .errors import CageplanError, ConfigError
+from .errors import ConfigError
 from .limits import DEFAULT_LIMITS
 from .progress import NORMAL, BatchProgress
 from .query import QuerySettings, Verdict, run_query

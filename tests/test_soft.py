@@ -95,5 +95,6 @@ def test_verify_prints_grasp_max_for_soft_cages(write_config, tmp_path, capsys):
     path = write_config(text.replace("trials: 3", "trials: 1"))
     assert main(["verify", str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 0
     lines = capsys.readouterr().out.splitlines()
-    assert lines[0].split() == ["cage", "object", "caged_max", "escape_min", "queries", "grasp_max"]
-    assert lines[1].split() == ["soft-sleeved-pins", "ball", "28", "38", "3", "26"]
+    assert lines[0] == "lengths in mm"
+    assert lines[1].split() == ["cage", "object", "caged_max", "escape_min", "queries", "grasp_max"]
+    assert lines[2].split() == ["soft-sleeved-pins", "ball", "28.00", "38.00", "3", "26.00"]

@@ -54,7 +54,7 @@ class Phase:
 
 def load_plans(path: Path) -> list[dict]:
     """Validate a plan file: one plan, or ``plans: [...]`` whose entries override the top-level keys."""
-    from ..config import read_yaml
+    from ..schema import read_yaml
 
     raw = read_yaml(path)
     if "plans" not in raw:
@@ -76,7 +76,7 @@ def load_plans(path: Path) -> list[dict]:
 
 def load_plan(path: Path, raw: dict) -> dict:
     """Validate one plan's keys; returns the parsed settings dict (raises ConfigError)."""
-    from ..config import Problems, parse_pose
+    from ..schema import Problems, parse_pose
 
     problems = Problems(path.parent.resolve())
     problems.mapping("", raw, PLAN_KEYS, required=("robot", "cage", "initial", "effector_links"))

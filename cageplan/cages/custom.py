@@ -53,7 +53,7 @@ class SoftCageType:
 
 
 def build(problems, path, raw, obj, object_pose, environment):
-    from ..config import parse_body
+    from ..schema import parse_body
 
     raw_effectors = raw.get("effectors")
     if not isinstance(raw_effectors, list) or not raw_effectors:
