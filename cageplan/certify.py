@@ -1,4 +1,4 @@
-"""Certification of escape paths by conservative advancement (DESIGN §5).
+"""Certification of escape paths by conservative advancement (docs/architecture.md §5).
 
 Along a segment (linear translation, slerp rotation, as OMPL interpolates),
 no object point moves farther than ``(|Δp| + L θ) Δt`` for a parameter step

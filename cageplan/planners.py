@@ -49,7 +49,7 @@ PLANNERS: dict[str, PlannerInfo] = {
 }
 
 #: Planners the bindings have but that hung with a Python validity checker
-#: (they grow their roadmap in a second thread; DESIGN §10).
+#: (they grow their roadmap in a second thread; docs/architecture.md §10).
 UNSUPPORTED = {
     "PRM": "it hung with a Python validity checker (roadmap grown in a second thread)",
     "PRMstar": "it hung with a Python validity checker (roadmap grown in a second thread)",
@@ -61,7 +61,7 @@ UNSUPPORTED = {
 #: median 0.20 s, RRTConnect 3/3 in 0.40 s, KPIECE1 3/3 in 3.2 s; under a palm
 #: (thin slab of free space) RRT 0.06 s, RRTConnect 0.08 s, KPIECE1 0.14 s.
 #: KPIECE1 stays in because a prototype here found it alone on the real
-#: scissors scan (DESIGN §3).
+#: scissors scan (docs/architecture.md §3).
 DEFAULT_PORTFOLIO = ("RRT", "KPIECE1", "RRTConnect")
 #: The other planning defaults, shared by the config (``PlannerSettings``) and the API (``QuerySettings``).
 DEFAULT_TIME_LIMIT = 1.0

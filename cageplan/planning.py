@@ -3,7 +3,7 @@
 This module is the only one that touches OMPL. It sees the world through
 ``is_valid(position, quat) -> bool`` only, so tests can plan in analytic
 worlds. Positions are normalised by the object radius ``L`` so that
-translation and rotation are on comparable scales (DESIGN §3).
+translation and rotation are on comparable scales (docs/architecture.md §3).
 """
 
 from __future__ import annotations
@@ -295,7 +295,7 @@ def _goal_region_class():
 
         def __init__(self, si, problem: EscapeProblem, rng: np.random.Generator):
             super().__init__(si)
-            # A Python GoalRegion with threshold 0 never succeeds here (DESIGN §3).
+            # A Python GoalRegion with threshold 0 never succeeds here (docs/architecture.md §3).
             self.setThreshold(1e-9)
             self._center = np.asarray(problem.center, dtype=np.float64) / problem.length_scale
             self._radius = problem.goal_radius / problem.length_scale

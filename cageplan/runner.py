@@ -3,7 +3,7 @@
 Every query runs in a process of its own, forked from a clean fork server:
 OMPL's RNG can only be seeded before it first samples, so a fresh process
 per query is what makes ``seed`` reproducible whatever ran before it
-(DESIGN §10). Rows are appended to ``queries.jsonl`` as they finish, and
+(docs/architecture.md §10). Rows are appended to ``queries.jsonl`` as they finish, and
 ``--resume`` skips the keys already there.
 """
 

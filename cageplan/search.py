@@ -137,7 +137,7 @@ class CageSummary:
     max_checks: int | None = None
 
     def row(self) -> dict:
-        """Flat row for ``summary.csv`` (DESIGN §8 columns first)."""
+        """Flat row for ``summary.csv`` (docs/architecture.md §8 columns first)."""
         row = {
             "cage": self.cage,
             "object": self.object,

@@ -7,7 +7,7 @@ The object is the only moving body. Two versions of it are kept (see
   touching within ``δ`` is contact, not collision. Start checks and
   certification use it.
 - the *planning* shape, eroded by only ``δ - ε``: the planner's paths then
-  keep about ``ε`` of clearance from the certified shape (DESIGN §5).
+  keep about ``ε`` of clearance from the certified shape (docs/architecture.md §5).
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True)
 class DecompositionParams:
-    """CoACD settings. The defaults are the fast ones measured in DESIGN §10."""
+    """CoACD settings. The defaults are the fast ones measured in docs/architecture.md §10."""
 
     threshold: float = 0.05
     mcts_iterations: int = 50

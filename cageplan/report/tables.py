@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ..units import LengthDisplay
 
-#: Leading columns of queries.csv (DESIGN §8); the rest follow in row order.
+#: Leading columns of queries.csv (docs/architecture.md §8); the rest follow in row order.
 QUERY_COLUMNS = (
     "cage",
     "object",
