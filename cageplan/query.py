@@ -14,6 +14,7 @@ from .planning import EscapeProblem, PlanStatus, plan_escape
 from .geometry.transforms import matrix_to_quat
 from .planners import DEFAULT_PORTFOLIO, DEFAULT_PROBES, DEFAULT_SEED, DEFAULT_TIME_LIMIT
 from .probes import run_probes
+from .slab import measure_slab, plan_planar_escape
 from .scene import Scene
 from .tolerances import DEFAULT_TOLERANCES, Tolerances
 from .world import CollisionWorld
@@ -73,6 +74,7 @@ class Finder(enum.Enum):
     PLANNER = "planner"
     PROBE = "probe"
     START = "start"  #: the (valid) start already lies in the far region: nothing holds the object
+    SLAB = "slab"  #: the planar (x, y, yaw) planner in a thin slab of free space, certified in SE(3)
 
 
 @dataclass(frozen=True)
@@ -111,6 +113,8 @@ class EscapeResult:
     min_clearance : float
         Smallest clearance along the certified path (nan otherwise).
     message : str
+    slab : Slab or None
+        The z, roll and pitch ranges measured at the start (:mod:`cageplan.slab`), when planning ran.
     """
 
     verdict: Verdict
@@ -132,6 +136,7 @@ class EscapeResult:
     path: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)), repr=False)
     min_clearance: float = float("nan")
     message: str = ""
+    slab: object = None
 
     @property
     def path_length(self) -> float:
@@ -197,6 +202,11 @@ def resolve_tolerances(scene: Scene, settings: QuerySettings, tolerances: Tolera
         margin = 0.5 * contact  # a touching start must stay valid for the planner
     resolution = settings.resolution or tolerances.resolution * scene.thinnest_feature()
     return dict(margin=margin, contact_tolerance=contact, clearance_floor=floor, resolution=resolution)
+
+
+def _slab_text(slab, length_scale: float) -> str:
+    return (f"z range {slab.z:.3g} = {slab.z / length_scale:.2g} L, roll {np.degrees(slab.roll):.2g} deg, "
+            f"pitch {np.degrees(slab.pitch):.2g} deg")
 
 
 def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DEFAULT_TOLERANCES) -> EscapeResult:
@@ -284,7 +294,41 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             )
         checks += probe.checks
     probe_checks = checks  # the planners' budget counts their own checks only
-    while attempts <= MAX_REFINEMENTS:
+    # -- a thin slab of free space (flat object under a palm or lid): plan in the plane first ------------
+    slab = measure_slab(world.is_free, start_state, L, resolution)
+    checks += slab.checks
+    if slab.thin:
+        share = 0.5  # the planar planner gets half the budget; SE(3) planning keeps the rest (tilting escapes)
+        problem = EscapeProblem(world.is_free, start_state, L, center, goal_radius, resolution)
+        planar_checks = None if settings.max_checks is None else max(1, int(share * settings.max_checks))
+        outcome = plan_planar_escape(problem, settings.planner, share * settings.time_limit, rng, planar_checks)
+        attempts += 1
+        checks += outcome.checks
+        plan_time += outcome.time_s
+        if outcome.status is PlanStatus.EXACT:
+            certify_began = time.perf_counter()
+            certificate = certify_path(outcome.path, world.clearance, L, floor, tolerances.max_certify_steps)
+            certify_time += time.perf_counter() - certify_began
+            if certificate.certified:
+                return EscapeResult(
+                    Verdict.ESCAPED,
+                    time.perf_counter() - began,
+                    checks,
+                    found_by=Finder.SLAB,
+                    plan_time_s=plan_time,
+                    probe_time_s=probe_time,
+                    certify_time_s=certify_time,
+                    attempts=attempts,
+                    path=outcome.path,
+                    min_clearance=certificate.min_clearance,
+                    message=f"planar escape in a slab ({_slab_text(slab, L)}); certified in SE(3) in "
+                    f"{certificate.steps} clearance steps",
+                    slab=slab,
+                    **common,
+                )
+            tunnels += 1
+    planar_attempts = attempts
+    while attempts - planar_attempts <= MAX_REFINEMENTS:
         remaining = settings.time_limit - plan_time
         checks_left = None if settings.max_checks is None else settings.max_checks - (checks - probe_checks)
         if remaining <= 0 or (checks_left is not None and checks_left <= 0):
@@ -321,6 +365,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
                 path=outcome.path,
                 min_clearance=certificate.min_clearance,
                 message=f"certified in {certificate.steps} clearance steps",
+                slab=slab,
                 **common,
             )
         tunnels += 1
@@ -345,5 +390,6 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         attempts=attempts,
         tunnels_caught=tunnels,
         message=message,
+        slab=slab,
         **common,
     )

@@ -113,6 +113,8 @@ def execute(job: QueryJob) -> dict:
         "path": result.path.tolist() if result.verdict is Verdict.ESCAPED else None,
         "invalid_pairs": ";".join(result.invalid_pairs),
         "message": result.message,
+        # thin free space at the start: z in scene units, roll and pitch in degrees (None: planning did not run)
+        "slab": None if result.slab is None else result.slab.row(),
         "soft_samples": None if hold is None else hold.samples,
         "soft_loose": None if hold is None else hold.loose,
         "config_hash": job.config_hash,

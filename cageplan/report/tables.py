@@ -43,6 +43,17 @@ def write_csv(path: Path, rows: list[dict], leading=()) -> None:
             writer.writerow([_cell(row.get(column)) for column in columns])
 
 
+def _flat(row: dict) -> dict:
+    """A row with nested records spread into columns (``slab`` -> ``slab_z``, ``slab_roll_deg``, ...)."""
+    flat = {}
+    for key, value in row.items():
+        if isinstance(value, dict):
+            flat.update({f"{key}_{inner}": item for inner, item in value.items()})
+        else:
+            flat[key] = value
+    return flat
+
+
 def _json_value(value):
     if isinstance(value, float) and math.isnan(value):
         return None
@@ -78,7 +89,7 @@ def write_summary(
     """
     out_dir = Path(out_dir)
     # the certified paths stay in queries.jsonl: a list of states is not a CSV cell
-    write_csv(out_dir / "queries.csv", [{k: v for k, v in row.items() if k != "path"} for row in rows], QUERY_COLUMNS)
+    write_csv(out_dir / "queries.csv", [_flat({k: v for k, v in row.items() if k != "path"}) for row in rows], QUERY_COLUMNS)
     write_csv(out_dir / "summary.csv", [s.row() for s in summaries])
     (out_dir / "summary.json").write_text(json.dumps(summary_document(summaries, provenance), indent=2) + "\n")
     (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots, overview, lengths))
