@@ -10,15 +10,15 @@ from __future__ import annotations
 import time
 
 import numpy as np
-
 from _common import ROOT, median, report
+
 from cageplan.arm.approach import plan_joint_path
 from cageplan.arm.ik import IKTarget, dls_ik
 from cageplan.arm.plan import RingPlan, _caged_max, load_plans
 from cageplan.arm.robot import load_robot
 from cageplan.config import load_config
-from cageplan.planning import seed_process
 from cageplan.geometry.transforms import pose_matrix
+from cageplan.planning import seed_process
 
 
 def main() -> None:
@@ -33,8 +33,10 @@ def main() -> None:
     middle = 0.5 * (fingers[0] + fingers[1])
     y = np.append((fingers[0] - fingers[1]) / np.linalg.norm(fingers[0] - fingers[1]), 0.0)
     z = np.array([0.0, 0.0, -1.0])
-    target = pose_matrix([middle[0], middle[1], cage.family.table_top + plan.s_pre + settings["approach_height"] + 0.16],
-                         np.column_stack([np.cross(y, z), y, z]))
+    target = pose_matrix(
+        [middle[0], middle[1], cage.family.table_top + plan.s_pre + settings["approach_height"] + 0.16],
+        np.column_stack([np.cross(y, z), y, z]),
+    )
     arm = list(range(7))
     ik_times, path_times, q_goal = [], [], None
     for _ in range(5):
@@ -45,14 +47,17 @@ def main() -> None:
     for _ in range(5):
         path = plan_joint_path(plan.world, initial, q_goal, settings["time_limit"])
         path_times.append(path.plan_time_s)
-    report("arm_plan_scissors", {
-        "pre_shape_ik_median_s": round(median(ik_times), 4),
-        "approach_path_median_s": round(median(path_times), 4),
-        "paper_posture_s": 0.010,
-        "paper_path_s": 0.010,
-        "ik_ratio_vs_paper": round(median(ik_times) / 0.010, 2),
-        "path_ratio_vs_paper": round(median(path_times) / 0.010, 2),
-    })
+    report(
+        "arm_plan_scissors",
+        {
+            "pre_shape_ik_median_s": round(median(ik_times), 4),
+            "approach_path_median_s": round(median(path_times), 4),
+            "paper_posture_s": 0.010,
+            "paper_path_s": 0.010,
+            "ik_ratio_vs_paper": round(median(ik_times) / 0.010, 2),
+            "path_ratio_vs_paper": round(median(path_times) / 0.010, 2),
+        },
+    )
 
 
 if __name__ == "__main__":

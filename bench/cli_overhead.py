@@ -29,7 +29,11 @@ def main() -> None:
     peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     report(
         "cli_overhead",
-        {"help_median_s": round(median(times), 3), "quickstart_wall_s": round(wall, 2), "peak_rss_mib": round(peak_kib / 1024, 1)},
+        {
+            "help_median_s": round(median(times), 3),
+            "quickstart_wall_s": round(wall, 2),
+            "peak_rss_mib": round(peak_kib / 1024, 1),
+        },
     )
 
 

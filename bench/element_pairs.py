@@ -11,8 +11,8 @@ from collections import Counter
 
 import numpy as np
 import trimesh
-
 from _common import ROOT, median, report
+
 from cageplan.geometry.hull import element_pairs
 
 
@@ -35,7 +35,12 @@ def main() -> None:
     for name, points in (("rock", rock.vertices), ("random162", sphere * [1.3, 1.0, 0.7])):
         hull_vertices = len(trimesh.convex.convex_hull(points).vertices)
         seconds, counts = timed(points)
-        figures[name] = {"hull_vertices": hull_vertices, "median_s": round(seconds, 4), "ratio_vs_paper": round(0.02 / seconds, 2), **counts}
+        figures[name] = {
+            "hull_vertices": hull_vertices,
+            "median_s": round(seconds, 4),
+            "ratio_vs_paper": round(0.02 / seconds, 2),
+            **counts,
+        }
     report("element_pairs", figures)
 
 

@@ -6,6 +6,7 @@ Target: under 0.3 s. Each planner runs 10 queries with different seeds.
 from __future__ import annotations
 
 from _common import median, report, scenes
+
 from cageplan.planning import seed_process
 from cageplan.query import QuerySettings, Verdict, run_query
 

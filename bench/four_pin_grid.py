@@ -11,8 +11,8 @@ import time
 
 import numpy as np
 import trimesh
-
 from _common import ROOT, median, report
+
 from cageplan.analytic.four_pin import FourPinGripper, cage_table
 from cageplan.geometry.projection import projection_grid
 from cageplan.report.four_pin import placement_offsets

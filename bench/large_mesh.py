@@ -35,7 +35,8 @@ cages:
     environment:
       - {{name: table, primitive: {{type: box, extents: [0.6, 0.6, 0.02]}}, pose: {{position: [0, 0, -0.01]}}}}
     effectors:
-      - {{name: finger, primitive: {{type: cylinder, radius: 0.004, height: 0.15}}, pose: {{position: [0, 0, 0.075]}}, direction: [0, 0, 1]}}
+      - {{name: finger, primitive: {{type: cylinder, radius: 0.004, height: 0.15}},
+         pose: {{position: [0, 0, 0.075]}}, direction: [0, 0, 1]}}
       - {{name: palm, primitive: {{type: box, extents: [0.3, 0.3, 0.01]}}, pose: {{position: [0, 0, 0.155]}}}}
     separation: {{values: [0.012, 0.03]}}
 """
@@ -71,7 +72,18 @@ def tree_rss(pid: int) -> int:
 
 def measure(source: Path, config: Path, out: Path) -> dict:
     env = dict(os.environ, PYTHONPATH=str(source))
-    command = [sys.executable, "-m", "cageplan", "verify", str(config), "--out", str(out), "--workers", "2", "--no-plots"]
+    command = [
+        sys.executable,
+        "-m",
+        "cageplan",
+        "verify",
+        str(config),
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+        "--no-plots",
+    ]
     began = time.perf_counter()
     process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
     rows = out / "queries.jsonl"

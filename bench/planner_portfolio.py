@@ -16,6 +16,7 @@ Each planner gets 3 trials of 5 s. Reports successes and median time.
 from __future__ import annotations
 
 from _common import median, report, scenes
+
 from cageplan.planning import seed_process
 from cageplan.query import QuerySettings, Verdict, run_query
 from cageplan.scene import Scene
@@ -34,7 +35,10 @@ def main() -> None:
     figures = {}
     for name, scene in cases.items():
         for planner in ("KPIECE1", "RRT", "RRTConnect", "BKPIECE1"):
-            results = [run_query(scene, QuerySettings(planner=planner, time_limit=5.0, seed=s, probes=False)) for s in (1, 2, 3)]
+            results = [
+                run_query(scene, QuerySettings(planner=planner, time_limit=5.0, seed=s, probes=False))
+                for s in (1, 2, 3)
+            ]
             wins = [r for r in results if r.verdict is Verdict.ESCAPED]
             figures[f"{name}_{planner}"] = f"{len(wins)}/3, median {median([r.time_s for r in wins]):.2f} s"
     report("planner_portfolio", figures)

@@ -14,6 +14,7 @@ narrow passage: the lift must land in a window about 4 mm tall. The figures:
 from __future__ import annotations
 
 from _common import ROOT, report, scenes
+
 from cageplan.config import load_config
 from cageplan.planning import seed_process
 from cageplan.query import Finder, QuerySettings, Verdict, run_query
@@ -27,7 +28,8 @@ def main() -> None:
     figures = {}
     for planner in ("RRT", "KPIECE1", "RRTConnect"):
         escaped = sum(
-            run_query(narrow, QuerySettings(planner=planner, time_limit=5.0, seed=seed, probes=False)).verdict is Verdict.ESCAPED
+            run_query(narrow, QuerySettings(planner=planner, time_limit=5.0, seed=seed, probes=False)).verdict
+            is Verdict.ESCAPED
             for seed in range(1, 4)
         )
         figures[f"{planner}_escaped_in_5s"] = f"{escaped}/3"

@@ -11,8 +11,8 @@ from __future__ import annotations
 import time
 
 import numpy as np
-
 from _common import report, scenes
+
 from cageplan.planning import EscapeProblem, plan_escape, seed_process
 from cageplan.query import QuerySettings, resolve_tolerances
 from cageplan.world import CollisionWorld

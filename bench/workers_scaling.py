@@ -12,6 +12,7 @@ import multiprocessing
 import time
 
 from _common import ROOT, report
+
 from cageplan.config import load_config
 from cageplan.runner import Runner
 

@@ -87,11 +87,13 @@ def escape(scene, settings: QuerySettings | None = None, *, isolated: bool = Tru
         from .planning import seed_process
 
         if not seed_process(settings.seed):
-            log.warning("OMPL was seeded earlier in this process: seed %d is not applied (use isolated=True)", settings.seed)
+            log.warning(
+                "OMPL was seeded earlier in this process: seed %d is not applied (use isolated=True)", settings.seed
+            )
         return run_query(scene, settings)
-    from .runner import PRELOAD
-
     import multiprocessing
+
+    from .runner import PRELOAD
 
     context = multiprocessing.get_context("forkserver")
     context.set_forkserver_preload(PRELOAD)
@@ -106,8 +108,16 @@ def _escape_seeded(scene, settings: QuerySettings) -> EscapeResult:
     return run_query(scene, settings)
 
 
-def verify(config, out=None, workers: int = 1, *, resume: bool = False, overwrite: bool = False,
-           max_queries: int = DEFAULT_LIMITS.queries, plots: bool = False) -> BatchResult:
+def verify(
+    config,
+    out=None,
+    workers: int = 1,
+    *,
+    resume: bool = False,
+    overwrite: bool = False,
+    max_queries: int = DEFAULT_LIMITS.queries,
+    plots: bool = False,
+) -> BatchResult:
     """Run the escape-distance batch of a config, as ``cageplan verify`` does.
 
     Parameters
@@ -152,7 +162,9 @@ def verify(config, out=None, workers: int = 1, *, resume: bool = False, overwrit
     def run(folder: Path) -> BatchResult:
         runner = Runner(config, folder, workers=workers, resume=resume, overwrite=overwrite, max_queries=max_queries)
         summaries, rows = runner.run()
-        write_outputs(config, folder, summaries, rows, started=began, workers=workers, plots=plots, resumed=runner.reused)
+        write_outputs(
+            config, folder, summaries, rows, started=began, workers=workers, plots=plots, resumed=runner.reused
+        )
         return BatchResult(tuple(summaries), tuple(rows), folder if out is not None else None)
 
     if out is not None:

@@ -158,7 +158,9 @@ class Checkpoint:
         try:
             handle = open(lock_path, "a+")
         except OSError as exc:
-            raise ConfigError([f"--out: the folder {self.out_dir} is not writable: {exc.strerror}"], source="command line") from None
+            raise ConfigError(
+                [f"--out: the folder {self.out_dir} is not writable: {exc.strerror}"], source="command line"
+            ) from None
         try:
             fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError as exc:
@@ -169,8 +171,10 @@ class Checkpoint:
             holder = handle.read().strip() or "an unknown process"
             handle.close()
             raise ConfigError(
-                [f"--out: {self.out_dir} is in use by another cageplan verify ({holder}); "
-                 "wait for it to finish or choose another --out"],
+                [
+                    f"--out: {self.out_dir} is in use by another cageplan verify ({holder}); "
+                    "wait for it to finish or choose another --out"
+                ],
                 source="command line",
             ) from None
         handle.seek(0)
@@ -198,7 +202,8 @@ class Checkpoint:
             if self.foreign:
                 log.warning(
                     "%s: %d rows of another config ignored (the config, or a file it reads, changed since they ran)",
-                    self.path, self.foreign,
+                    self.path,
+                    self.foreign,
                 )
             if contents.dropped:
                 _rewrite(self.path, contents.rows)
@@ -248,8 +253,10 @@ def check_output(out_dir: Path, *, resume: bool, overwrite: bool) -> None:
 
 def _refusal(path: Path, contents: CheckpointContents) -> ConfigError:
     return ConfigError(
-        [f"--out: {path} already holds {len(contents.rows)} rows of an earlier run; "
-         "rerun with --resume to continue it, or with --overwrite to start again"],
+        [
+            f"--out: {path} already holds {len(contents.rows)} rows of an earlier run; "
+            "rerun with --resume to continue it, or with --overwrite to start again"
+        ],
         source="command line",
     )
 
@@ -272,4 +279,6 @@ def _check_writable_folder(out_dir: Path) -> None:
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise ConfigError([f"--out: cannot create the folder {out_dir}: {exc.strerror}"], source="command line") from None
+        raise ConfigError(
+            [f"--out: cannot create the folder {out_dir}: {exc.strerror}"], source="command line"
+        ) from None

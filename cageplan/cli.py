@@ -79,20 +79,30 @@ def _parser() -> argparse.ArgumentParser:
     pairs = sub.add_parser("pairs", help="list the antipodal element pairs of a mesh's convex hull")
     pairs.add_argument("mesh", type=Path, help="mesh file (STL, OBJ, PLY, ...)")
     pairs.add_argument("--scale", type=_finite_float, default=1.0, help="uniform scale applied to the mesh")
-    pairs.add_argument("--kind", choices=["vertex-vertex", "vertex-face", "edge-edge", "edge-face", "face-face"], help="only this kind")
+    pairs.add_argument(
+        "--kind", choices=["vertex-vertex", "vertex-face", "edge-edge", "edge-face", "face-face"], help="only this kind"
+    )
     pairs.add_argument("--json", action="store_true", help="JSON with contact frames instead of a table")
     pairs.add_argument("-v", "--verbose", action="count", default=0)
 
     holes = sub.add_parser("holes", help="through-holes of an object in a top-view picture (and the handle pair)")
     holes.add_argument("image", type=Path, help="top-view image (PNG, JPEG, ...)")
     holes.add_argument("--pixels-per-metre", type=_finite_float, required=True, help="camera scale")
-    holes.add_argument("--origin", type=_finite_float, nargs=2, default=(0.0, 0.0), metavar=("X", "Y"),
-                       help="table point (m) at the image's top-left corner")
+    holes.add_argument(
+        "--origin",
+        type=_finite_float,
+        nargs=2,
+        default=(0.0, 0.0),
+        metavar=("X", "Y"),
+        help="table point (m) at the image's top-left corner",
+    )
     holes.add_argument("--min-area", type=_finite_float, default=1e-6, help="smallest hole area reported (m^2)")
     holes.add_argument("-v", "--verbose", action="count", default=0)
 
     plan = sub.add_parser("plan", help="plan the arm's approach-and-squeeze trajectory for a verified cage")
-    plan.add_argument("plan", type=Path, help="plan YAML (robot, cage reference, effector links, initial configuration)")
+    plan.add_argument(
+        "plan", type=Path, help="plan YAML (robot, cage reference, effector links, initial configuration)"
+    )
     plan.add_argument("--out", type=Path, default=None, help="output folder (default results/<plan stem>/)")
     plan.add_argument("-v", "--verbose", action="count", default=0)
 
@@ -106,15 +116,21 @@ def _parser() -> argparse.ArgumentParser:
         command = fourpin_sub.add_parser(name, help=text)
         command.add_argument("mesh", type=Path, help="workpiece mesh, lying on the table (z up)")
         command.add_argument("--scale", type=_finite_float, default=1.0)
-        command.add_argument("--out", type=Path, default=None, help="output folder (default results/fourpin/<mesh stem>/)")
+        command.add_argument(
+            "--out", type=Path, default=None, help="output folder (default results/fourpin/<mesh stem>/)"
+        )
         command.add_argument("--tilt", type=_finite_float, default=30.0, help="roll and pitch range +-TILT degrees")
         command.add_argument("--steps", type=_positive_int, default=50, help="grid cells per angle (the paper: 50)")
         if name != "width":
             command.add_argument("--opening", type=_finite_float, required=True, help="opening a between pins 1 and 3")
             command.add_argument("--ratio", type=_finite_float, default=1.0, help="b / a (pins 2-4 over pins 1-3)")
             command.add_argument("--pin-radius", type=_finite_float, default=0.003)
-            command.add_argument("--yaws", type=_positive_int, default=20, help="gripper yaws of the placement grid (paper: 20)")
-            command.add_argument("--offsets", type=_positive_int, default=20, help="gripper offsets of the placement grid (paper: 20)")
+            command.add_argument(
+                "--yaws", type=_positive_int, default=20, help="gripper yaws of the placement grid (paper: 20)"
+            )
+            command.add_argument(
+                "--offsets", type=_positive_int, default=20, help="gripper offsets of the placement grid (paper: 20)"
+            )
         command.add_argument("-v", "--verbose", action="count", default=0)
     return parser
 
@@ -210,12 +226,12 @@ def _restore_signal_handlers(previous: dict) -> None:
 
 
 def verify(args) -> int:
+    from .checkpoint import check_output
     from .config import load_config
     from .errors import ConfigError
     from .preflight import preflight_problems
-    from .report.outputs import write_outputs
-    from .checkpoint import check_output
     from .progress import NORMAL, QUIET, VERBOSE
+    from .report.outputs import write_outputs
     from .runner import Runner, check_query_budget, default_workers
 
     if args.workers is not None and args.workers < 1:
@@ -226,13 +242,18 @@ def verify(args) -> int:
             source="command line",
         )
     if args.resume and args.overwrite:
-        raise ConfigError(["--overwrite: not used with --resume (one keeps the rows, the other empties them)"], source="command line")
+        raise ConfigError(
+            ["--overwrite: not used with --resume (one keeps the rows, the other empties them)"], source="command line"
+        )
     out_dir = args.out or Path("results") / args.config.stem
     check_output(out_dir, resume=args.resume, overwrite=args.overwrite)
     loading = time.perf_counter()
     config = load_config(args.config)
     progress = _ProgressLines(None if args.quiet else sys.stderr)
-    progress(f"loaded {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages ({time.perf_counter() - loading:.1f} s)")
+    progress(
+        f"loaded {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages "
+        f"({time.perf_counter() - loading:.1f} s)"
+    )
     check_query_budget(config, args.max_queries or DEFAULT_LIMITS.queries)  # before preflight's geometry
     problems = preflight_problems(config, report=progress)
     if problems:
@@ -309,7 +330,12 @@ def list_pairs(args) -> int:
                 "index": number,
                 "separation": pair.separation,
                 "labels": [
-                    {"element": list(label.element), "point": label.point.tolist(), "normal": label.normal.tolist(), "frame": label.frame.tolist()}
+                    {
+                        "element": list(label.element),
+                        "point": label.point.tolist(),
+                        "normal": label.normal.tolist(),
+                        "frame": label.frame.tolist(),
+                    }
                     for label in pair.labels
                 ],
             }
@@ -326,7 +352,8 @@ def list_pairs(args) -> int:
         a, b = pair.labels
         point = lambda p: "(" + ", ".join(f"{v:.4g}" for v in p) + ")"  # noqa: E731
         lines.append(
-            f"{pair.kind:<14} {number:>3} {pair.separation:>12.6g}  {point(a.point):<30} {point(b.point):<30} {list(a.element)} / {list(b.element)}"
+            f"{pair.kind:<14} {number:>3} {pair.separation:>12.6g}  {point(a.point):<30} {point(b.point):<30} "
+            f"{list(a.element)} / {list(b.element)}"
         )
     sys.stdout.write("\n".join(lines) + "\n")
     return EXIT_OK
@@ -347,12 +374,16 @@ def list_holes(args) -> int:
         raise ConfigError([str(exc)], source="command line") from None
     holes = holes_from_image(image, TopViewCamera(args.pixels_per_metre, np.asarray(args.origin)), args.min_area)
     pair = handle_pair(holes)
-    lines = [f"{args.image.name}: {len(holes)} through-holes; handle pair {list(pair)}",
-             f"{'#':>3} {'area_mm2':>10} {'centre_x':>10} {'centre_y':>10} {'major_mm':>9} {'minor_mm':>9} {'angle':>7}"]
+    lines = [
+        f"{args.image.name}: {len(holes)} through-holes; handle pair {list(pair)}",
+        f"{'#':>3} {'area_mm2':>10} {'centre_x':>10} {'centre_y':>10} {'major_mm':>9} {'minor_mm':>9} {'angle':>7}",
+    ]
     for index, hole in enumerate(holes):
         e = hole.ellipse
-        lines.append(f"{index:>3} {hole.area * 1e6:>10.1f} {e.center[0]:>10.5f} {e.center[1]:>10.5f} "
-                     f"{2e3 * e.semi_major:>9.2f} {2e3 * e.semi_minor:>9.2f} {e.angle_deg:>7.1f}")
+        lines.append(
+            f"{index:>3} {hole.area * 1e6:>10.1f} {e.center[0]:>10.5f} {e.center[1]:>10.5f} "
+            f"{2e3 * e.semi_major:>9.2f} {2e3 * e.semi_minor:>9.2f} {e.angle_deg:>7.1f}"
+        )
     sys.stdout.write("\n".join(lines) + "\n")
     return EXIT_OK
 
@@ -360,8 +391,11 @@ def list_holes(args) -> int:
 def _summary_text(summaries, out_dir: Path, reused: int, lengths) -> str:
     cell = lengths.number
     soft = any(s.soft_contact_max is not None for s in summaries)  # caging-based grasps: show how far they hold
-    lines = [f"lengths in {lengths.display}",
-             f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}" + (f" {'grasp_max':>10}" if soft else "")]
+    lines = [
+        f"lengths in {lengths.display}",
+        f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}"
+        + (f" {'grasp_max':>10}" if soft else ""),
+    ]
     for s in summaries:
         lines.append(
             f"{s.cage:<28} {s.object:<14} {cell(s.caged_max):>10} {cell(s.escape_min):>10} {s.queries:>7}"

@@ -18,6 +18,7 @@ import numpy as np
 
 from .cages import CAGE_TYPES
 from .errors import ConfigError
+from .geometry.shapes import Shape
 from .limits import DEFAULT_LIMITS, SEED_RANGE
 from .planners import (
     DEFAULT_PORTFOLIO,
@@ -27,7 +28,6 @@ from .planners import (
     DEFAULT_TRIALS,
     check_planner_name,
 )
-from .geometry.shapes import Shape
 from .schema import (  # noqa: F401  (parse_* and read_yaml are re-exported: config is where users look)
     COLLISION_MODES,
     BodySpec,
@@ -217,7 +217,10 @@ def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> 
         checks = problems.integer(_join(path, "checks"), raw["checks"], minimum=1) or base.checks
     trials = base.trials
     if "trials" in raw:
-        trials = problems.integer(_join(path, "trials"), raw["trials"], minimum=1, maximum=DEFAULT_LIMITS.trials) or base.trials
+        trials = (
+            problems.integer(_join(path, "trials"), raw["trials"], minimum=1, maximum=DEFAULT_LIMITS.trials)
+            or base.trials
+        )
     seed = base.seed
     if "seed" in raw:
         low, high = SEED_RANGE
@@ -288,7 +291,9 @@ def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_
         if bracket is None or step is None:
             return None
         if bracket[0] < 0 or bracket[0] > bracket[1]:
-            problems.add(_join(path, "above_contact"), f"must be [low, high] with 0 <= low <= high, got {_fmt(bracket.tolist())}")
+            problems.add(
+                _join(path, "above_contact"), f"must be [low, high] with 0 <= low <= high, got {_fmt(bracket.tolist())}"
+            )
             return None
         count = _separation_count(problems, _join(path, "step"), bracket[1] - bracket[0], step)
         if count is None:
@@ -456,7 +461,10 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     name = str(raw.get("name", f"cage{index}"))
     if not CAGE_NAME.fullmatch(name):
         # names become file names (plots/<name>.png): no path separators, nothing a shell or a browser trips on
-        problems.add(_join(path, "name"), f"must match [A-Za-z0-9._-]+ (letters, digits, '.', '_', '-'), got {_fmt(raw.get('name'))}")
+        problems.add(
+            _join(path, "name"),
+            f"must match [A-Za-z0-9._-]+ (letters, digits, '.', '_', '-'), got {_fmt(raw.get('name'))}",
+        )
     elif name in (".", ".."):
         problems.add(_join(path, "name"), f"must not be {name!r}, which names a folder")
     object_name = raw.get("object")
@@ -474,7 +482,9 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     search = problems.choice(_join(path, "search"), raw.get("search", "sweep"), SEARCH_METHODS) or "sweep"
     separation = None
     if "separation" in raw:
-        separation = parse_separation(problems, _join(path, "separation"), raw["separation"], search, raw.get("tolerance"))
+        separation = parse_separation(
+            problems, _join(path, "separation"), raw["separation"], search, raw.get("tolerance")
+        )
     cage_planner = parse_planner(problems, _join(path, "planner"), raw.get("planner"), planner)
     cage_tolerances = parse_tolerances(problems, _join(path, "tolerances"), raw.get("tolerances"), tolerances)
     object_pose = parse_pose(problems, _join(path, "object_pose"), raw.get("object_pose"))
@@ -498,7 +508,9 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
         return None
     if separation.relative:
         if family.contact_separation is None:
-            problems.add(_join(path, "separation.above_contact"), f"cage type {kind!r} has no contact separation to start from")
+            problems.add(
+                _join(path, "separation.above_contact"), f"cage type {kind!r} has no contact separation to start from"
+            )
             return None
         contact = family.contact_separation
         separation = SeparationSpec(

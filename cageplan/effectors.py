@@ -20,10 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .schema import Problems, parse_shape, read_yaml
 from .errors import ConfigError
 from .geometry.effector_shapes import EFFECTOR_KINDS, effector_shape
 from .geometry.shapes import Shape
+from .schema import Problems, parse_shape, read_yaml
 
 EFFECTOR_KEYS = ("name", "description", "shape", "kind", "params")
 
@@ -94,13 +94,21 @@ def load_effector(problems: Problems, key: str, value) -> EffectorSpec | None:
         shape, _, _ = parse_shape(inner, "shape", raw["shape"])
     else:
         kind = inner.choice("kind", raw["kind"], tuple(EFFECTOR_KINDS))
-        raw_params = inner.mapping("params", raw.get("params"), EFFECTOR_KINDS.get(kind, ()), EFFECTOR_KINDS.get(kind, ()))
+        raw_params = inner.mapping(
+            "params", raw.get("params"), EFFECTOR_KINDS.get(kind, ()), EFFECTOR_KINDS.get(kind, ())
+        )
         if kind is not None and raw_params is not None:
-            params = {name: inner.number(f"params.{name}", raw_params.get(name), positive=True) for name in EFFECTOR_KINDS[kind] if name in raw_params}
+            params = {
+                name: inner.number(f"params.{name}", raw_params.get(name), positive=True)
+                for name in EFFECTOR_KINDS[kind]
+                if name in raw_params
+            }
             if len(params) == len(EFFECTOR_KINDS[kind]) and all(v is not None for v in params.values()):
                 shape, offset = effector_shape(kind, params)
     for problem in inner.items:
         problems.add(key, f"{path.name}: {problem}")
     if shape is None or inner.items:
         return None
-    return EffectorSpec(name=str(raw.get("name", path.stem)), shape=shape, path=path, kind=kind, params=params, offset=offset)
+    return EffectorSpec(
+        name=str(raw.get("name", path.stem)), shape=shape, path=path, kind=kind, params=params, offset=offset
+    )

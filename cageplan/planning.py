@@ -154,14 +154,17 @@ def motion_fraction(problem: EscapeProblem) -> float:
         # OMPL counts a motion's check states in an unsigned int: past 2^32 the count wraps to a few, and a
         # planner then "checks" a workspace-long motion at a handful of states (measured: paths through a shell)
         raise PlannerError(
-            f"the workspace is {1.0 / fraction:.3g} planning resolutions across, more than the {MAX_MOTION_SEGMENTS:.3g} "
+            f"the workspace is {1.0 / fraction:.3g} planning resolutions across, more than the "
+            f"{MAX_MOTION_SEGMENTS:.3g} "
             f"that OMPL's motion checks can count; expected a coarser resolution than {problem.resolution:g} "
             f"or effectors closer to the object"
         )
     return fraction
 
 
-def space_information(problem: EscapeProblem, counter=None, max_checks: int | None = None, deadline: float | None = None):
+def space_information(
+    problem: EscapeProblem, counter=None, max_checks: int | None = None, deadline: float | None = None
+):
     """OMPL SpaceInformation of an escape problem, its validity checker counting into ``counter[0]``.
 
     Parameters
@@ -262,11 +265,15 @@ def plan_escape(
     )
     if max_checks is not None:
         limit = int(max_checks)
-        condition = ob.plannerOrTerminationCondition(condition, ob.PlannerTerminationCondition(lambda: counter[0] >= limit))
+        condition = ob.plannerOrTerminationCondition(
+            condition, ob.PlannerTerminationCondition(lambda: counter[0] >= limit)
+        )
     began = time.perf_counter()
     status = algorithm.solve(condition)
     elapsed = time.perf_counter() - began
-    counter[0] = min(counter[0], int(max_checks)) if max_checks is not None else counter[0]  # refused calls are no checks
+    counter[0] = (
+        min(counter[0], int(max_checks)) if max_checks is not None else counter[0]
+    )  # refused calls are no checks
     # Status enums are unreliable (AORRTC reports INVALID_GOAL with exact
     # solutions; APPROXIMATE_SOLUTION is truthy): ask the problem definition.
     if pdef.hasExactSolution():
@@ -274,7 +281,15 @@ def plan_escape(
         states = [solution.getState(i) for i in range(solution.getStateCount())]
         path = np.array(
             [
-                (s.getX() * L, s.getY() * L, s.getZ() * L, s.rotation().w, s.rotation().x, s.rotation().y, s.rotation().z)
+                (
+                    s.getX() * L,
+                    s.getY() * L,
+                    s.getZ() * L,
+                    s.rotation().w,
+                    s.rotation().x,
+                    s.rotation().y,
+                    s.rotation().z,
+                )
                 for s in states
             ]
         )

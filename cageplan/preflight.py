@@ -47,5 +47,8 @@ def preflight_problems(config, report: Callable[[str], None] | None = None) -> l
             problems.append(f"cages[{index}] ({cage.name}): invalid_start at every separation ({shown}): {messages[0]}")
         if report is not None:
             verdict = "valid start" if start.ok else "no valid start"
-            report(f"preflight [{index + 1}/{len(config.cages)}] {cage.name}: {verdict} ({time.perf_counter() - began:.1f} s)")
+            report(
+                f"preflight [{index + 1}/{len(config.cages)}] {cage.name}: {verdict} "
+                f"({time.perf_counter() - began:.1f} s)"
+            )
     return problems

@@ -14,7 +14,8 @@ tried in this order:
 The directions and turn axes are the world axes and the cage's own
 (``Scene.probe_axes``: the pair's normal, the effectors' axes, the ways out
 between effectors). The lifts ``t`` are spread over the free stretch along
-``d1``, the turns ``θ`` are ``TURN_ANGLES``, and ``D`` reaches the goal sphere. The slides are tried from the widest start first (the largest
+``d1``, the turns ``θ`` are ``TURN_ANGLES``, and ``D`` reaches the goal sphere. The slides are tried from
+the widest start first (the largest
 clearance where the slide begins), because certification advances in steps
 of the clearance: a slide that grazes the table costs thousands of them, one
 lifted a millimetre off it a few hundred. A probe that passes the discrete
@@ -224,7 +225,9 @@ def run_probes(
         out = _distance_to_sphere(position, direction, goal_center, goal_radius)
         reach = min(free_stretch(position, direction, out, refine=True), settings.max_lift * length_scale)
         for lift in _lifts(reach, resolution, settings.lifts):
-            corners.append((position + lift * direction, quat, f"probe: {lift:.4g} along {_fmt(direction)}, then ", direction))
+            corners.append(
+                (position + lift * direction, quat, f"probe: {lift:.4g} along {_fmt(direction)}, then ", direction)
+            )
     start_rotation = quat_to_matrix(quat)
     for axis in directions[::2]:  # one sign per axis: the angles carry both senses
         for degrees in TURN_ANGLES:

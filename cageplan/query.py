@@ -10,12 +10,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .certify import certify_path
-from .planning import EscapeProblem, PlanStatus, plan_escape
 from .geometry.transforms import matrix_to_quat
 from .planners import DEFAULT_PORTFOLIO, DEFAULT_PROBES, DEFAULT_SEED, DEFAULT_TIME_LIMIT
+from .planning import EscapeProblem, PlanStatus, plan_escape
 from .probes import run_probes
-from .slab import measure_slab, plan_planar_escape
 from .scene import Scene
+from .slab import measure_slab, plan_planar_escape
 from .tolerances import DEFAULT_TOLERANCES, Tolerances
 from .world import CollisionWorld
 
@@ -205,8 +205,10 @@ def resolve_tolerances(scene: Scene, settings: QuerySettings, tolerances: Tolera
 
 
 def _slab_text(slab, length_scale: float) -> str:
-    return (f"z range {slab.z:.3g} = {slab.z / length_scale:.2g} L, roll {np.degrees(slab.roll):.2g} deg, "
-            f"pitch {np.degrees(slab.pitch):.2g} deg")
+    return (
+        f"z range {slab.z:.3g} = {slab.z / length_scale:.2g} L, roll {np.degrees(slab.roll):.2g} deg, "
+        f"pitch {np.degrees(slab.pitch):.2g} deg"
+    )
 
 
 def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DEFAULT_TOLERANCES) -> EscapeResult:

@@ -28,6 +28,7 @@ from .soft import has_soft_parts, soft_hold
 
 log = logging.getLogger(__name__)
 
+
 @dataclass(frozen=True)
 class QueryJob:
     """One query to run: everything a worker needs, picklable.
@@ -311,8 +312,10 @@ def check_query_budget(config, max_queries: int) -> None:
     largest = sorted(counts, key=lambda item: -item[2])[:3]
     detail = "; ".join(f"cages[{i}] ({cage.name}): {count}" for i, cage, count in largest)
     raise ConfigError(
-        [f"batch: up to {total} queries, more than the limit of {max_queries} ({detail}); "
-         "raise it with --max-queries if you mean it"],
+        [
+            f"batch: up to {total} queries, more than the limit of {max_queries} ({detail}); "
+            "raise it with --max-queries if you mean it"
+        ],
         source=str(config.path),
     )
 

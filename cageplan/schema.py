@@ -25,6 +25,7 @@ from .limits import DEFAULT_LIMITS, Limits
 
 COLLISION_MODES = ("mesh", "convex")
 
+
 @dataclass(frozen=True)
 class BodySpec:
     """A static body or an effector.
@@ -46,7 +47,6 @@ class BodySpec:
     pose: np.ndarray
     direction: np.ndarray | None = None
     soft_layer: float = 0.0
-
 
 
 # --------------------------------------------------------------------------
@@ -215,9 +215,7 @@ def parse_pose(problems: Problems, path: str, raw) -> np.ndarray:
         if quat is not None:
             norm = float(np.linalg.norm(quat))
             if abs(norm - 1.0) > 1e-6:
-                problems.add(
-                    _join(path, "quaternion"), f"must be a unit quaternion [w, x, y, z], got norm {norm:.6g}"
-                )
+                problems.add(_join(path, "quaternion"), f"must be a unit quaternion [w, x, y, z], got norm {norm:.6g}")
             else:
                 rotation = quat_to_matrix(quat)
     return pose_matrix(position if position is not None else np.zeros(3), rotation)
@@ -332,14 +330,19 @@ def read_yaml(path: Path, limits: Limits = DEFAULT_LIMITS) -> dict:
         raise ConfigError([f"{path}: file not found"], source=str(path))
     size = path.stat().st_size
     if size > limits.yaml_bytes:
-        raise ConfigError([f"file is {size} bytes, more than the limit of {limits.yaml_bytes} for a YAML file"], source=str(path))
+        raise ConfigError(
+            [f"file is {size} bytes, more than the limit of {limits.yaml_bytes} for a YAML file"], source=str(path)
+        )
     data = path.read_bytes()
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
         line = data[: exc.start].count(b"\n") + 1
         raise ConfigError(
-            [f"not UTF-8 text: byte 0x{data[exc.start]:02x} at line {line} (offset {exc.start}); save the file as UTF-8"],
+            [
+                f"not UTF-8 text: byte 0x{data[exc.start]:02x} at line {line} (offset {exc.start}); save the "
+                "file as UTF-8"
+            ],
             source=str(path),
         ) from None
     return parse_yaml_text(text, str(path), limits)
@@ -447,7 +450,9 @@ def _check_expansion(root, limit: int, source: str) -> None:
         if key in sizes:
             return sizes[key]
         if key in active:
-            raise ConfigError([f"recursive YAML alias at line {node.start_mark.line + 1}: a node contains itself"], source=source)
+            raise ConfigError(
+                [f"recursive YAML alias at line {node.start_mark.line + 1}: a node contains itself"], source=source
+            )
         active.add(key)
         total = 1
         stack = children(node)

@@ -181,9 +181,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     verdicts = {s: separation_verdict(v) for s, v in sorted(by_separation.items())}
     escaped = [s for s, v in verdicts.items() if v is Verdict.ESCAPED]
     escape_min = min(escaped) if escaped else None
-    caged = [
-        s for s, v in verdicts.items() if v is Verdict.NO_ESCAPE_FOUND and (escape_min is None or s < escape_min)
-    ]
+    caged = [s for s, v in verdicts.items() if v is Verdict.NO_ESCAPE_FOUND and (escape_min is None or s < escape_min)]
     caged_max = max(caged) if caged else None
     monotone = not any(
         v is Verdict.NO_ESCAPE_FOUND and escape_min is not None and s > escape_min for s, v in verdicts.items()
@@ -191,11 +189,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     margins = [float(r["margin"]) for r in rows if r.get("margin") is not None]
     contacts = [float(r["contact_tolerance"]) for r in rows if r.get("contact_tolerance") is not None]
     resolutions = [float(r["resolution"]) for r in rows if r.get("resolution") is not None]
-    held = {
-        float(r["separation"])
-        for r in rows
-        if r.get("soft_samples") and r.get("soft_loose") == 0
-    }
+    held = {float(r["separation"]) for r in rows if r.get("soft_samples") and r.get("soft_loose") == 0}
     holds = {
         float(r["separation"]): (int(r["soft_loose"]), int(r["soft_samples"]))
         for r in rows

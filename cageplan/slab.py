@@ -257,7 +257,9 @@ def _planar_goal_class():
                 angles = self._rng.uniform(0.0, 2 * math.pi, GOAL_BATCH)
                 yaws = self._rng.uniform(-math.pi, math.pi, GOAL_BATCH)
                 r = self._radius + 0.05
-                self._batch = np.column_stack([self._center[0] + r * np.cos(angles), self._center[1] + r * np.sin(angles), yaws])
+                self._batch = np.column_stack(
+                    [self._center[0] + r * np.cos(angles), self._center[1] + r * np.sin(angles), yaws]
+                )
                 self._next = 0
             x, y, yaw = self._batch[self._next]
             self._next += 1

@@ -13,6 +13,7 @@ The object is the only moving body. Two versions of it are kept (see
 from __future__ import annotations
 
 import logging
+
 import numpy as np
 
 from .geometry.shapes import Shape

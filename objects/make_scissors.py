@@ -48,8 +48,12 @@ def half(name: str, angle_deg: float):
     side = 1.0 if name == "upper" else -1.0
     # the shank runs from the ring's inner-right edge to the pivot; the blade continues past it
     shank = shapely.Polygon(
-        [(center[0] + 0.6 * outer[0], center[1] - side * 0.010), (center[0] + 0.9 * outer[0], center[1] + side * 0.002),
-         (0.004, side * 0.003), (0.004, -side * 0.004)]
+        [
+            (center[0] + 0.6 * outer[0], center[1] - side * 0.010),
+            (center[0] + 0.9 * outer[0], center[1] + side * 0.002),
+            (0.004, side * 0.003),
+            (0.004, -side * 0.004),
+        ]
     ).difference(ellipse(center, inner))
     blade = shapely.Polygon([(0.0, side * 0.004), (0.0, -side * 0.007), (0.100, -side * 0.001)])
     parts = [
@@ -74,8 +78,11 @@ def main() -> None:
     from catalog_entries import export_all
 
     openings = {"scissors_closed": 0.0, "scissors_open": 12.0}
-    export_all({name: scissors(angle) for name, angle in openings.items()}, HERE,
-               **{name: {"opening_deg": angle, "band_thickness_m": BAND} for name, angle in openings.items()})
+    export_all(
+        {name: scissors(angle) for name, angle in openings.items()},
+        HERE,
+        **{name: {"opening_deg": angle, "band_thickness_m": BAND} for name, angle in openings.items()},
+    )
 
 
 if __name__ == "__main__":

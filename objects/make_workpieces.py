@@ -48,8 +48,14 @@ def hex_nut(across_flats=0.017, thickness=0.008, bore=0.005, bevel=0.0015):
         keep = corner - bevel
         big = 1.0
         tangent = np.array([-normal[1], normal[0]])
-        half_plane = shapely.Polygon([keep * normal + big * tangent, keep * normal - big * tangent,
-                                      (keep - big) * normal - big * tangent, (keep - big) * normal + big * tangent])
+        half_plane = shapely.Polygon(
+            [
+                keep * normal + big * tangent,
+                keep * normal - big * tangent,
+                (keep - big) * normal - big * tangent,
+                (keep - big) * normal + big * tangent,
+            ]
+        )
         hexagon = hexagon.intersection(half_plane)
     outline = hexagon.difference(shapely.Point(0, 0).buffer(bore, 64))
     return prism(outline, thickness)
@@ -58,11 +64,18 @@ def hex_nut(across_flats=0.017, thickness=0.008, bore=0.005, bevel=0.0015):
 def piston(radius=0.04, height=0.07, sections=297):
     # outer body: a slight frustum (skirt 0.5 mm narrower at the bottom), the hull of two rims
     t = np.linspace(0, 2 * np.pi, sections, endpoint=False)
-    rims = [np.column_stack([r * np.cos(t), r * np.sin(t), np.full(sections, z)]) for r, z in ((radius - 0.0005, 0.0), (radius, height))]
+    rims = [
+        np.column_stack([r * np.cos(t), r * np.sin(t), np.full(sections, z)])
+        for r, z in ((radius - 0.0005, 0.0), (radius, height))
+    ]
     body = trimesh.convex.convex_hull(np.vstack(rims))
+
     def annulus(inner, outer, bottom, height):
         return trimesh.boolean.difference(
-            [cylinder(outer, height, bottom=bottom, sections=128), cylinder(inner, height, bottom=bottom, sections=128)],
+            [
+                cylinder(outer, height, bottom=bottom, sections=128),
+                cylinder(inner, height, bottom=bottom, sections=128),
+            ],
             engine="manifold",
         )
 

@@ -25,7 +25,7 @@ def link(name, geometry=None, xyz="0 0 0", rpy="0 0 0"):
         f'  <link name="{name}">\n'
         f'    <visual><origin xyz="{xyz}" rpy="{rpy}"/><geometry>{shape}</geometry></visual>\n'
         f'    <collision><origin xyz="{xyz}" rpy="{rpy}"/><geometry>{shape}</geometry></collision>\n'
-        f'  </link>'
+        f"  </link>"
     )
 
 
@@ -33,7 +33,8 @@ def joint(name, kind, parent, child, xyz, axis="0 0 1", limits=(-3.1, 3.1), velo
     text = f'  <joint name="{name}" type="{kind}">\n    <parent link="{parent}"/><child link="{child}"/>\n'
     text += f'    <origin xyz="{xyz}" rpy="{rpy}"/>\n'
     if kind != "fixed":
-        text += f'    <axis xyz="{axis}"/>\n    <limit lower="{limits[0]}" upper="{limits[1]}" effort="50" velocity="{velocity}"/>\n'
+        text += f'    <axis xyz="{axis}"/>\n'
+        text += f'    <limit lower="{limits[0]}" upper="{limits[1]}" effort="50" velocity="{velocity}"/>\n'
     return text + "  </joint>"
 
 
@@ -62,7 +63,9 @@ def arm7() -> str:
     for side, sign in (("left", 1), ("right", -1)):
         parts.append(link(f"finger_{side}", cylinder(0.004, 0.12), xyz="0 0 0.08"))
         limits = (0.004, 0.07)
-        parts.append(joint(f"finger_{side}_joint", "prismatic", "palm", f"finger_{side}", "0 0 0.02", f"0 {sign} 0", limits, 0.1))
+        parts.append(
+            joint(f"finger_{side}_joint", "prismatic", "palm", f"finger_{side}", "0 0 0.02", f"0 {sign} 0", limits, 0.1)
+        )
         parts.append(link(f"fingertip_{side}"))
         parts.append(joint(f"fingertip_{side}_mount", "fixed", f"finger_{side}", f"fingertip_{side}", "0 0 0.14"))
     return '<?xml version="1.0"?>\n<robot name="arm7_gripper">\n' + "\n".join(parts) + "\n</robot>\n"
@@ -70,8 +73,14 @@ def arm7() -> str:
 
 def industrial6() -> str:
     parts = [link("base_link", cylinder(0.09, 0.12), xyz="0 0 0.06")]
-    chain = [("0 0 1", "0 0 0.12", 0.20, (-3.0, 3.0)), ("0 1 0", "0 0 0.20", 0.35, (-2.0, 2.0)), ("0 1 0", "0 0 0.35", 0.30, (-2.6, 2.6)),
-             ("0 0 1", "0 0 0.30", 0.10, (-3.0, 3.0)), ("0 1 0", "0 0 0.10", 0.08, (-2.1, 2.1)), ("0 0 1", "0 0 0.08", 0.05, (-3.1, 3.1))]
+    chain = [
+        ("0 0 1", "0 0 0.12", 0.20, (-3.0, 3.0)),
+        ("0 1 0", "0 0 0.20", 0.35, (-2.0, 2.0)),
+        ("0 1 0", "0 0 0.35", 0.30, (-2.6, 2.6)),
+        ("0 0 1", "0 0 0.30", 0.10, (-3.0, 3.0)),
+        ("0 1 0", "0 0 0.10", 0.08, (-2.1, 2.1)),
+        ("0 0 1", "0 0 0.08", 0.05, (-3.1, 3.1)),
+    ]
     parent = "base_link"
     for i, (axis, xyz, length, limit) in enumerate(chain, start=1):
         name = f"link{i}"
@@ -88,7 +97,11 @@ def industrial6() -> str:
 
 def planar_two_arm() -> str:
     parts = [link("base_link", cylinder(0.05, 0.10), xyz="0 0 0.05")]
-    spine = [("spine_swivel", "0 0 1", "0 0 0.10", 0.10), ("spine_pitch", "0 1 0", "0 0 0.10", 0.25), ("spine_twist", "0 0 1", "0 0 0.25", 0.05)]
+    spine = [
+        ("spine_swivel", "0 0 1", "0 0 0.10", 0.10),
+        ("spine_pitch", "0 1 0", "0 0 0.10", 0.25),
+        ("spine_twist", "0 0 1", "0 0 0.25", 0.05),
+    ]
     parent = "base_link"
     for name, axis, xyz, length in spine:
         child = name.replace("spine_", "spine_link_")

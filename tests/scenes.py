@@ -80,7 +80,13 @@ def closed_box(wall: float = 0.001, inner: float = 0.06) -> Scene:
             extents[axis] = wall
             position = [0.0, 0.0, 0.0]
             position[axis] = sign * half
-            walls.append(Body(f"wall{axis}{'+' if sign > 0 else '-'}", Shape.primitive("box", extents=extents), pose_matrix(position)))
+            walls.append(
+                Body(
+                    f"wall{axis}{'+' if sign > 0 else '-'}",
+                    Shape.primitive("box", extents=extents),
+                    pose_matrix(position),
+                )
+            )
     return Scene(sphere, tuple(walls), (), 0.0)
 
 

@@ -6,10 +6,10 @@ import subprocess
 import sys
 
 import pytest
+from conftest import REPO
 
 import cageplan
 from cageplan.config import PlannerSettings
-from conftest import REPO
 
 # sphere r 10 mm among four pins r 5 mm: escapes for s > (2 * 10 + 2 * 5) / sqrt(2) mm
 THRESHOLD_MM = 30 / 2**0.5
@@ -18,11 +18,19 @@ THRESHOLD_MM = 30 / 2**0.5
 def test_the_api_example_runs_and_brackets_the_known_threshold(tmp_path):
     plot = tmp_path / "api.png"
     env = dict(os.environ, PYTHONPATH=str(REPO), MPLBACKEND="Agg")
-    done = subprocess.run([sys.executable, str(REPO / "examples" / "api.py"), str(plot)], capture_output=True, text=True,
-                          env=env, timeout=300, cwd=tmp_path)
+    done = subprocess.run(
+        [sys.executable, str(REPO / "examples" / "api.py"), str(plot)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        cwd=tmp_path,
+    )
     assert done.returncode == 0, done.stderr
     assert "s = 25 mm: escaped" in done.stdout
-    caged, escaped = map(float, re.search(r"caged up to ([\d.]+) mm, certified escape from ([\d.]+) mm", done.stdout).groups())
+    caged, escaped = map(
+        float, re.search(r"caged up to ([\d.]+) mm, certified escape from ([\d.]+) mm", done.stdout).groups()
+    )
     assert caged < THRESHOLD_MM < escaped
     assert escaped - caged <= 0.5 + 1e-9  # the bisection tolerance
     assert plot.stat().st_size > 1000
@@ -32,15 +40,24 @@ def test_query_defaults_are_the_configs_first_trial():
     planner = PlannerSettings()
     settings = cageplan.QuerySettings()
     assert (settings.planner, settings.time_limit, settings.seed, settings.probes) == (
-        planner.names[0], planner.time_limit, planner.seed, planner.probes)
+        planner.names[0],
+        planner.time_limit,
+        planner.seed,
+        planner.probes,
+    )
     assert cageplan.default_settings(planner="KPIECE1").planner == "KPIECE1"
 
 
 def ball_config(**planner):
     from examples_api import CAGE
 
-    return cageplan.load_config({"planner": {"name": "RRT", "trials": 1, **planner},
-                                 "objects": {"ball": {"primitive": {"type": "sphere", "radius": 0.01}}}, "cages": [CAGE]})
+    return cageplan.load_config(
+        {
+            "planner": {"name": "RRT", "trials": 1, **planner},
+            "objects": {"ball": {"primitive": {"type": "sphere", "radius": 0.01}}},
+            "cages": [CAGE],
+        }
+    )
 
 
 @pytest.fixture(autouse=True)

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import REPO
 
 from cageplan.arm.approach import RobotWorld, densify, plan_joint_path
 from cageplan.arm.ik import IKTarget, dls_ik, planar_3r_fk, planar_3r_ik
@@ -14,7 +15,6 @@ from cageplan.errors import PlanningFailure
 from cageplan.geometry.shapes import Shape
 from cageplan.geometry.transforms import pose_matrix
 from cageplan.scene import Body
-from conftest import REPO
 
 LENGTHS = (0.2, 0.18, 0.1)
 
@@ -155,7 +155,14 @@ def test_no_ik_exits_with_code_2_and_the_reason(tmp_path, capsys):
 
 def test_a_urdf_from_outside_the_project_loads_and_plans():
     rtbdata = pytest.importorskip("rtbdata")
-    urdf = Path(rtbdata.__file__).parent / "xacro" / "kuka_description" / "kuka_lbr_iiwa" / "urdf" / "lbr_iiwa_14_r820.urdf"
+    urdf = (
+        Path(rtbdata.__file__).parent
+        / "xacro"
+        / "kuka_description"
+        / "kuka_lbr_iiwa"
+        / "urdf"
+        / "lbr_iiwa_14_r820.urdf"
+    )
     robot = load_robot(urdf)
     assert robot.dof == 7 and robot.actuated[0] == "joint_a1"
     assert all(shape.kind == "mesh" for shapes in robot.collisions.values() for shape, _ in shapes)  # its own meshes
@@ -177,7 +184,12 @@ def test_four_pin_plan_closes_the_binary_gripper_within_the_cage(tmp_path):
     assert openings[0] == pytest.approx(summary["cage"]["s_pre"]) and summary["squeeze_separation"]["all_within_cage"]
     assert np.all(np.diff(openings) < 0)
     contact = summary["phases"][-1]["contact"]
-    assert contact["opening"] == pytest.approx(openings[-1]) and set(contact["links"]) <= {"pin1", "pin2", "pin3", "pin4"}
+    assert contact["opening"] == pytest.approx(openings[-1]) and set(contact["links"]) <= {
+        "pin1",
+        "pin2",
+        "pin3",
+        "pin4",
+    }
     # the nut is 16.6 mm across its narrowest width: the pins (3 mm radius) stop at an opening a bit above 16.6 + 6 mm
     assert 0.0226 <= contact["opening"] <= 0.0315
 
@@ -228,4 +240,6 @@ def test_missing_summary_verifies_the_cage_inline(tmp_path):
     settings = {"summary": tmp_path / "missing.json", "cage_config": tmp_path / "cages.yaml"}
     with pytest.raises(PlanningFailure) as error:  # two balls never cage a sphere: verified inline, and refused
         _caged_max(settings, config.cages[0], config)
-    assert str(error.value) == "cage 'two-balls' has no caged_max in an inline verification: it was not verified as caged"
+    assert (
+        str(error.value) == "cage 'two-balls' has no caged_max in an inline verification: it was not verified as caged"
+    )

@@ -101,7 +101,9 @@ def test_a_second_run_into_a_folder_in_use_is_refused_and_names_the_holder(tmp_p
         path = ball_config(tmp_path)
         assert main(["verify", str(path), "--out", str(out), "--no-plots"]) == 2
     err = capsys.readouterr().err
-    assert err.startswith(f"error: command line: 1 configuration error\n  --out: {out} is in use by another cageplan verify (pid {os.getpid()} on ")
+    assert err.startswith(
+        f"error: command line: 1 configuration error\n  --out: {out} is in use by another cageplan verify (pid {os.getpid()} on "
+    )
     assert err.endswith("); wait for it to finish or choose another --out\n")
     assert not (out / "queries.jsonl.lock").exists()  # released by the holder
 
@@ -134,8 +136,16 @@ def test_resume_repairs_a_damaged_checkpoint_before_appending(tmp_path, caplog, 
 
 def test_a_row_with_an_unknown_verdict_is_dropped(tmp_path):
     rows_file = tmp_path / "queries.jsonl"
-    good = {"cage": "c", "object": "o", "separation": 1.0, "trial": 0, "seed": 1, "planner": "RRT",
-            "verdict": "escaped", "config_hash": "h"}
+    good = {
+        "cage": "c",
+        "object": "o",
+        "separation": 1.0,
+        "trial": 0,
+        "seed": 1,
+        "planner": "RRT",
+        "verdict": "escaped",
+        "config_hash": "h",
+    }
     rows_file.write_text(json.dumps(good) + "\n" + json.dumps({**good, "verdict": "maybe"}) + "\n")
     contents = read_checkpoint(rows_file)
     assert contents.rows == [good]
@@ -224,4 +234,3 @@ def test_sigterm_stops_the_workers_keeps_the_rows_and_resume_completes(tmp_path)
     assert sorted(r["separation"] for r in rows) == sorted(float(v) for v in values.split(", "))
     assert rows[: len(kept)] == kept
     assert f"({len(kept)} resumed)" in resumed.stdout
-

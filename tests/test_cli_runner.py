@@ -44,20 +44,44 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
     code = main(["verify", str(torus_config(write_config)), "--out", str(out), "--workers", "2"])
     captured = capsys.readouterr()
     assert code == 0
-    for name in ("queries.jsonl", "queries.csv", "summary.csv", "summary.json", "summary.md", "config.resolved.yaml",
-                 "provenance.json", "plots/ring.png"):
+    for name in (
+        "queries.jsonl",
+        "queries.csv",
+        "summary.csv",
+        "summary.json",
+        "summary.md",
+        "config.resolved.yaml",
+        "provenance.json",
+        "plots/ring.png",
+    ):
         assert (out / name).is_file(), name
     with open(out / "summary.csv") as handle:
         summary = list(csv.DictReader(handle))
     assert list(summary[0])[:9] == [
-        "cage", "object", "type", "units", "contact_separation", "caged_max", "escape_min", "queries", "time_s"
+        "cage",
+        "object",
+        "type",
+        "units",
+        "contact_separation",
+        "caged_max",
+        "escape_min",
+        "queries",
+        "time_s",
     ]
     assert summary[0]["caged_max"] == "0.012" and summary[0]["escape_min"] == "0.022"
     assert summary[0]["contact_separation"] == ""  # unknown for this cage: empty, not "None"
     with open(out / "queries.csv") as handle:
         queries = list(csv.DictReader(handle))
     assert list(queries[0])[:9] == [
-        "cage", "object", "separation", "trial", "seed", "planner", "verdict", "time_s", "states_checked"
+        "cage",
+        "object",
+        "separation",
+        "trial",
+        "seed",
+        "planner",
+        "verdict",
+        "time_s",
+        "states_checked",
     ]
     assert [q["verdict"] for q in queries] == ["no_escape_found"] * 2 + ["escaped"] * 2
     assert {q["planner"] for q in queries} == {"RRT", "RRTConnect"}
@@ -68,19 +92,28 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
     assert "| ring | ring | custom | — | 12.00 | 22.00 | yes | 4 |" in markdown  # metres shown in mm
     assert "| 12.00 | no_escape_found |\n| 22.00 | escaped |" in markdown
     assert "![ring](plots/ring.png)" in markdown
-    assert "12.00" in captured.out and "[4/4 100%" in captured.err and "escaped 2, caged 2, uncertified 0" in captured.err
+    assert (
+        "12.00" in captured.out and "[4/4 100%" in captured.err and "escaped 2, caged 2, uncertified 0" in captured.err
+    )
     import yaml
 
     resolved = yaml.safe_load((out / "config.resolved.yaml").read_text())
     assert resolved["cages"][0]["planner"] == {
-        "names": ["RRT", "RRTConnect"], "time_limit": 1.5, "checks": None, "trials": 2, "seed": 5, "resolution": None,
+        "names": ["RRT", "RRTConnect"],
+        "time_limit": 1.5,
+        "checks": None,
+        "trials": 2,
+        "seed": 5,
+        "resolution": None,
         "probes": True,
     }
 
 
 def test_bisection_brackets_the_tube_diameter(write_config, tmp_path):
     config = load_config(
-        torus_config(write_config, separation="{start: 0.010, stop: 0.024, step: 0.002}", search="bisect", time_limit=1.0)
+        torus_config(
+            write_config, separation="{start: 0.010, stop: 0.024, step: 0.002}", search="bisect", time_limit=1.0
+        )
     )
     summaries, rows = Runner(config, tmp_path / "bisect", workers=2).run()
     summary = summaries[0]
@@ -112,7 +145,11 @@ def test_same_config_and_seed_give_the_same_rows(write_config, tmp_path):
 def cli(*args, **kwargs):
     env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
     return subprocess.Popen(
-        [sys.executable, "-m", "cageplan", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+        [sys.executable, "-m", "cageplan", *args],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
         **kwargs,
     )
 

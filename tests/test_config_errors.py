@@ -37,7 +37,7 @@ def error_lines(err: str) -> list[str]:
     """The problems listed under the ``error:`` line (progress lines may come before it)."""
     lines = err.splitlines()
     head = next(i for i, line in enumerate(lines) if line.startswith("error: "))
-    return [line.strip() for line in lines[head + 1:]]
+    return [line.strip() for line in lines[head + 1 :]]
 
 
 def problems_of(text, write_config) -> list[str]:
@@ -65,7 +65,9 @@ def test_unknown_key_with_did_you_mean(write_config, capsys, tmp_path):
 
 def test_unknown_key_without_close_match_lists_the_keys(write_config):
     problems = problems_of(PINS.replace("units: m", "units: m\ncolour: red"), write_config)
-    assert problems == ["colour: unknown key; expected one of: units, display_units, planner, tolerances, definitions, objects, cages"]
+    assert problems == [
+        "colour: unknown key; expected one of: units, display_units, planner, tolerances, definitions, objects, cages"
+    ]
 
 
 def test_missing_mesh_file(write_config, capsys, tmp_path):
@@ -90,8 +92,11 @@ def test_non_mesh_file(write_config, capsys, tmp_path):
     [
         ("radius: 0.02}", "radius: 0}", "objects.ball.primitive.radius: must be > 0, got 0"),
         ("radius: 0.02}", "radius: -0.02}", "objects.ball.primitive.radius: must be > 0, got -0.02"),
-        ("extents: [0.4, 0.4, 0.02]", "extents: [0.4, 0, 0.02]",
-         "cages[0].environment[0].primitive.extents: every value must be > 0, got [0.4, 0, 0.02]"),
+        (
+            "extents: [0.4, 0.4, 0.02]",
+            "extents: [0.4, 0, 0.02]",
+            "cages[0].environment[0].primitive.extents: every value must be > 0, got [0.4, 0, 0.02]",
+        ),
     ],
 )
 def test_zero_or_negative_size(write_config, capsys, tmp_path, old, new, message):

@@ -5,8 +5,8 @@ import pytest
 
 from cageplan.certify import certify_path, interpolate
 from cageplan.errors import PlannerError
-from cageplan.planning import EscapeProblem, PlanStatus, plan_escape, space_information, to_state
 from cageplan.planners import make_planner
+from cageplan.planning import EscapeProblem, PlanStatus, plan_escape, space_information, to_state
 
 START = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
 
@@ -66,8 +66,9 @@ def test_a_check_budget_gives_the_same_search_whatever_the_time_limit(planner):
     import sys
 
     answers = [
-        subprocess.run([sys.executable, "-c", BUDGET_RUN, planner, str(limit)], capture_output=True, text=True, check=True)
-        .stdout.split()
+        subprocess.run(
+            [sys.executable, "-c", BUDGET_RUN, planner, str(limit)], capture_output=True, text=True, check=True
+        ).stdout.split()
         for limit in (0.5, 30.0)
     ]
     assert answers[0] == answers[1]

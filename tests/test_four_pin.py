@@ -4,12 +4,12 @@ import numpy as np
 import pytest
 import shapely
 import trimesh
+from conftest import REPO
 
-from cageplan.analytic.four_pin import FourPinGripper, cage_table, placement_grid, pins_in_object_frame, rank_placements
+from cageplan.analytic.four_pin import FourPinGripper, cage_table, pins_in_object_frame, placement_grid, rank_placements
 from cageplan.config import load_config
 from cageplan.geometry.projection import caliper_widths, convex_hull_2d, polygon_width, projection_grid
 from cageplan.query import QuerySettings, Verdict, run_query
-from conftest import REPO
 
 ANGLES = np.linspace(-60, 60, 13)
 
@@ -63,7 +63,10 @@ def test_placements_never_put_a_pin_inside_the_projection():
     grid = projection_grid(mesh.vertices, [0.0], [0.0])
     hull = grid.hulls[0][grid.mask[0]]
     gripper = FourPinGripper(0.003, 0.030, 0.030)
-    poses = placement_grid(np.linspace(0, 180, 36, endpoint=False), np.array([(x, y) for x in np.linspace(-0.008, 0.008, 9) for y in np.linspace(-0.008, 0.008, 9)]))
+    poses = placement_grid(
+        np.linspace(0, 180, 36, endpoint=False),
+        np.array([(x, y) for x in np.linspace(-0.008, 0.008, 9) for y in np.linspace(-0.008, 0.008, 9)]),
+    )
     placements = rank_placements(hull, grid.width[0, 0], gripper, poses)
     assert len(placements) > 10
     polygon = shapely.Polygon(hull)
@@ -79,11 +82,14 @@ def test_full_grid_cages_are_confirmed_by_exact_polygon_tests():
     mesh = nut()
     grid = projection_grid(mesh.vertices, np.linspace(-30, 30, 7), np.linspace(-30, 30, 7))
     gripper = FourPinGripper(0.003, 0.030, 0.030)
-    yaws, offsets = np.linspace(0, 180, 12, endpoint=False), np.array([(x, y) for x in (-0.004, 0, 0.004) for y in (-0.004, 0, 0.004)])
+    yaws, offsets = (
+        np.linspace(0, 180, 12, endpoint=False),
+        np.array([(x, y) for x in (-0.004, 0, 0.004) for y in (-0.004, 0, 0.004)]),
+    )
     table = cage_table(grid, gripper, yaws, offsets)
     assert 0 < table.mean() < 1
     checked = 0
-    for (i, j, y, t) in np.argwhere(table)[::7]:
+    for i, j, y, t in np.argwhere(table)[::7]:
         polygon = shapely.Polygon(grid.hulls[i * 7 + j][grid.mask[i * 7 + j]])
         pins = pins_in_object_frame(gripper, np.array([[offsets[t][0], offsets[t][1], yaws[y]]]))[0]
         assert all(polygon.distance(shapely.Point(*pin)) > gripper.pin_radius for pin in pins)
@@ -94,11 +100,11 @@ def test_full_grid_cages_are_confirmed_by_exact_polygon_tests():
 CONFIG = f"""
 units: m
 objects:
-  nut: {{mesh: {REPO / 'objects' / 'hex_nut.stl'}}}
+  nut: {{mesh: {REPO / "objects" / "hex_nut.stl"}}}
   block: {{primitive: {{type: box, extents: [0.02, 0.014, 0.008]}}}}
 cages:
-  - {{name: nut, type: four-pin, object: nut, gripper_file: {REPO / 'effectors' / 'four_pin_gripper.yaml'}, separation: {{values: [0.03]}}}}
-  - {{name: block, type: four-pin, object: block, object_pose: {{position: [0.1, 0.2, 0.3], rpy: [0, 0, 90]}}, gripper_file: {REPO / 'effectors' / 'four_pin_gripper.yaml'}, separation: {{values: [0.03]}}}}
+  - {{name: nut, type: four-pin, object: nut, gripper_file: {REPO / "effectors" / "four_pin_gripper.yaml"}, separation: {{values: [0.03]}}}}
+  - {{name: block, type: four-pin, object: block, object_pose: {{position: [0.1, 0.2, 0.3], rpy: [0, 0, 90]}}, gripper_file: {REPO / "effectors" / "four_pin_gripper.yaml"}, separation: {{values: [0.03]}}}}
 """
 
 

@@ -78,14 +78,23 @@ def test_a_yaml_alias_bomb_is_refused_before_it_expands(tmp_path, capsys, where)
             "cages[0].separation.step: must be a number, got '1e-3' (YAML reads 1e-3 as text; write it with a dot, "
             "e.g. 1.0e-3)",
         ),
-        (("trials: 1}", "trials: 1, seed: 4294967296}"), "planner.seed: must be an integer from 1 to 4294967295, got 4294967296"),
+        (
+            ("trials: 1}", "trials: 1, seed: 4294967296}"),
+            "planner.seed: must be an integer from 1 to 4294967295, got 4294967296",
+        ),
         (("trials: 1}", "trials: 1, seed: -1}"), "planner.seed: must be an integer from 1 to 4294967295, got -1"),
         (
             ("trials: 1}", "trials: 3, seed: 4294967295}"),
             "planner.seed: seed + trials - 1 must be <= 4294967295 (OMPL seeds are unsigned 32-bit), got 4294967295 + 3 - 1",
         ),
-        (("name: pins", "name: ../../x"), "cages[0].name: must match [A-Za-z0-9._-]+ (letters, digits, '.', '_', '-'), got '../../x'"),
-        (("name: pins", "name: 'a b'"), "cages[0].name: must match [A-Za-z0-9._-]+ (letters, digits, '.', '_', '-'), got 'a b'"),
+        (
+            ("name: pins", "name: ../../x"),
+            "cages[0].name: must match [A-Za-z0-9._-]+ (letters, digits, '.', '_', '-'), got '../../x'",
+        ),
+        (
+            ("name: pins", "name: 'a b'"),
+            "cages[0].name: must match [A-Za-z0-9._-]+ (letters, digits, '.', '_', '-'), got 'a b'",
+        ),
         (("name: pins", "name: '..'"), "cages[0].name: must not be '..', which names a folder"),
         (
             ("trials: 1}", "trials: 1}\ntolerances: {contact: 0.05}"),
@@ -126,8 +135,14 @@ def test_a_config_path_that_is_a_directory(tmp_path, capsys):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["holes", "x.png", "--pixels-per-metre", "nan"], "argument --pixels-per-metre: must be a finite number, got 'nan'"),
-        (["holes", "x.png", "--pixels-per-metre", "1", "--origin", "0", "inf"], "argument --origin: must be a finite number, got 'inf'"),
+        (
+            ["holes", "x.png", "--pixels-per-metre", "nan"],
+            "argument --pixels-per-metre: must be a finite number, got 'nan'",
+        ),
+        (
+            ["holes", "x.png", "--pixels-per-metre", "1", "--origin", "0", "inf"],
+            "argument --origin: must be a finite number, got 'inf'",
+        ),
         (["pairs", "x.stl", "--scale=-inf"], "argument --scale: must be a finite number, got '-inf'"),
         (["fourpin", "place", "x.stl", "--opening", "nan"], "argument --opening: must be a finite number, got 'nan'"),
         (["fourpin", "width", "x.stl", "--steps", "0"], "argument --steps: must be >= 1, got '0'"),
@@ -150,7 +165,10 @@ def test_fourpin_refuses_overlapping_pins_and_oversized_grids(capsys):
     assert capsys.readouterr().err == (
         "error: command line: 1 configuration error\n  --steps: must be from 2 to 400, got 100000\n"
     )
-    assert main(["fourpin", "region", "x.stl", "--opening", "0.05", "--steps", "400", "--yaws", "400", "--offsets", "400"]) == 2
+    assert (
+        main(["fourpin", "region", "x.stl", "--opening", "0.05", "--steps", "400", "--yaws", "400", "--offsets", "400"])
+        == 2
+    )
     assert capsys.readouterr().err == (
         "error: command line: 1 configuration error\n"
         "  --steps, --yaws, --offsets: the placement grid has 400^2 x 400 x 400 = 25600000000 cells, "
@@ -184,7 +202,7 @@ def test_plan_refuses_nan_joints_and_a_malformed_summary(tmp_path, capsys):
     assert capsys.readouterr().err == (
         "error: plan: 1 configuration error\n"
         f"  cage.summary: {tmp_path / 'summary.json'} is not a summary.json written by cageplan verify "
-        "(TypeError: 'int' object is not iterable); expected {\"cages\": [{\"cage\": ..., \"caged_max\": ...}, ...]}\n"
+        '(TypeError: \'int\' object is not iterable); expected {"cages": [{"cage": ..., "caged_max": ...}, ...]}\n'
     )
     (tmp_path / "summary.json").write_text(json.dumps({"cages": [{"cage": "pins", "caged_max": "wide"}]}))
     assert main(["plan", str(plan), "--out", str(tmp_path / "out")]) == 2

@@ -6,10 +6,10 @@ portfolio, so "no escape" is not an artefact of one planner.
 
 import numpy as np
 import pytest
+from scenes import SPHERE_PIN_THRESHOLD, TORUS_MINOR, closed_box, parallel_plates, sphere_four_pins, torus_finger
 
 from cageplan.planners import DEFAULT_PORTFOLIO
 from cageplan.query import QuerySettings, Verdict, run_query
-from scenes import SPHERE_PIN_THRESHOLD, TORUS_MINOR, closed_box, parallel_plates, sphere_four_pins, torus_finger
 
 
 def query(scene, planner, time_limit=0.5, **kw):

@@ -5,6 +5,7 @@ from collections import Counter
 import numpy as np
 import pytest
 import trimesh
+from conftest import REPO
 
 from cageplan.analytic.pairs import (
     EdgeSpan,
@@ -21,16 +22,17 @@ from cageplan.geometry.transforms import matrix_to_quat
 from cageplan.query import Finder, QuerySettings, Verdict, run_query
 from cageplan.scene import Scene
 from cageplan.world import CollisionWorld
-from conftest import REPO
 
 A = 0.1  # edge of the regular tetrahedron and of the prism's triangle
 
 
 def summary(points):
     pairs = element_pairs(points)
-    return pairs, Counter(p.kind for p in pairs), {
-        kind: sorted({round(p.separation, 9) for p in pairs if p.kind == kind}) for kind in {p.kind for p in pairs}
-    }
+    return (
+        pairs,
+        Counter(p.kind for p in pairs),
+        {kind: sorted({round(p.separation, 9) for p in pairs if p.kind == kind}) for kind in {p.kind for p in pairs}},
+    )
 
 
 def test_box_pairs():
@@ -120,18 +122,18 @@ CAGES = f"""
 units: m
 planner: {{time_limit: 0.5, trials: 1, seed: 1}}
 definitions:
-  - &ring {REPO / 'effectors' / 'torus_ring.yaml'}
-  - &plate {REPO / 'effectors' / 'plate.yaml'}
-  - &trough {REPO / 'effectors' / 'half_cylinder.yaml'}
-  - &cup {REPO / 'effectors' / 'hemispherical_cup.yaml'}
-  - &large_plate {REPO / 'effectors' / 'plate_large.yaml'}
-  - &long_trough {REPO / 'effectors' / 'half_cylinder_long.yaml'}
+  - &ring {REPO / "effectors" / "torus_ring.yaml"}
+  - &plate {REPO / "effectors" / "plate.yaml"}
+  - &trough {REPO / "effectors" / "half_cylinder.yaml"}
+  - &cup {REPO / "effectors" / "hemispherical_cup.yaml"}
+  - &large_plate {REPO / "effectors" / "plate_large.yaml"}
+  - &long_trough {REPO / "effectors" / "half_cylinder_long.yaml"}
 objects:
-  tetrahedron: {{mesh: {REPO / 'objects' / 'tetrahedron.stl'}}}
-  cone: {{mesh: {REPO / 'objects' / 'cone.stl'}}}
-  spindle: {{mesh: {REPO / 'objects' / 'spindle.stl'}}}
-  pyramid: {{mesh: {REPO / 'objects' / 'pyramid.stl'}}}
-  rock: {{mesh: {REPO / 'objects' / 'rock.stl'}}}
+  tetrahedron: {{mesh: {REPO / "objects" / "tetrahedron.stl"}}}
+  cone: {{mesh: {REPO / "objects" / "cone.stl"}}}
+  spindle: {{mesh: {REPO / "objects" / "spindle.stl"}}}
+  pyramid: {{mesh: {REPO / "objects" / "pyramid.stl"}}}
+  rock: {{mesh: {REPO / "objects" / "rock.stl"}}}
 cages:
   - {{name: vv, type: vertex-vertex, object: tetrahedron, object_pose: POSE, effectors: [*ring, *ring], separation: {{above_contact: [0, 0.05], step: 0.01}}}}
   - {{name: vf, type: vertex-face, object: tetrahedron, object_pose: POSE, effectors: [*cup, *plate], separation: {{above_contact: [0, 0.05], step: 0.01}}}}

@@ -2,13 +2,13 @@
 
 import numpy as np
 import pytest
+from scenes import SPHERE_PIN_THRESHOLD, cube_among_pins, sphere_four_pins
 
 from cageplan.geometry.transforms import matrix_to_quat, quat_angle
 from cageplan.probes import probe_directions, run_probes
 from cageplan.query import Finder, QuerySettings, Verdict, run_query
 from cageplan.scene import Scene
 from cageplan.world import CollisionWorld
-from scenes import SPHERE_PIN_THRESHOLD, cube_among_pins, sphere_four_pins
 
 DIAGONAL = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
 

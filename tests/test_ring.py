@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 import trimesh
+from conftest import REPO, SCISSORS_SCAN
 
 from cageplan.analytic.ring import band_profile
 from cageplan.config import load_config
@@ -10,7 +11,6 @@ from cageplan.errors import ConfigError
 from cageplan.geometry.silhouette import handle_pair, through_holes, top_view
 from cageplan.query import QuerySettings, Verdict, run_query
 from cageplan.runner import Runner
-from conftest import REPO, SCISSORS_SCAN
 
 OBJECTS = REPO / "objects"
 FINGER = REPO / "effectors" / "ring_finger.yaml"
@@ -54,7 +54,9 @@ def test_real_scan_through_holes():
     # The second handle is open too: vertical rays through its middle miss the mesh.
     # (trimesh's fast projected(precise=False) silhouette fills it.)
     middle = holes[1].inscribed_center
-    origins = np.array([[middle[0] + dx, middle[1] + dy, 0.2] for dx in (-0.004, 0, 0.004) for dy in (-0.004, 0, 0.004)])
+    origins = np.array(
+        [[middle[0] + dx, middle[1] + dy, 0.2] for dx in (-0.004, 0, 0.004) for dy in (-0.004, 0, 0.004)]
+    )
     assert not mesh.ray.intersects_any(origins, np.tile([0.0, 0.0, -1.0], (len(origins), 1))).any()
     # the pivot slot cannot take an 8 mm finger
     assert holes[2].inscribed_radius < 0.004 < min(holes[0].inscribed_radius, holes[1].inscribed_radius)
@@ -65,7 +67,7 @@ units: m
 planner: {{name: [RRT, RRTConnect], time_limit: 1.0, trials: 2, seed: 3}}
 objects:
   ring: {{primitive: {{type: torus, major_radius: 0.04, minor_radius: 0.008}}}}
-  scissors: {{mesh: {OBJECTS / 'scissors_open.stl'}}}
+  scissors: {{mesh: {OBJECTS / "scissors_open.stl"}}}
 cages:
   - name: torus-ring
     type: ring
@@ -123,7 +125,7 @@ def test_ring_cage_errors(write_config, tmp_path):
 SPREAD = f"""
 units: m
 objects:
-  scissors: {{mesh: {OBJECTS / 'scissors_open.stl'}}}
+  scissors: {{mesh: {OBJECTS / "scissors_open.stl"}}}
 cages:
   - name: closing
     type: ring

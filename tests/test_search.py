@@ -16,7 +16,14 @@ def fake_cage(search="sweep"):
 
 def rows_for(verdicts: dict):
     return [
-        {"separation": s, "verdict": v.value, "time_s": 0.5, "margin": 1e-5, "contact_tolerance": 2e-5, "resolution": 1e-3}
+        {
+            "separation": s,
+            "verdict": v.value,
+            "time_s": 0.5,
+            "margin": 1e-5,
+            "contact_tolerance": 2e-5,
+            "resolution": 1e-3,
+        }
         for s, vs in verdicts.items()
         for v in vs
     ]
@@ -107,7 +114,7 @@ def test_report_explains_an_escape_just_below_the_analytic_bound():
     summary = summarize(fake_cage(), "m", rows)
     assert summary.escape_min < summary.analytic["analytic_caged_max"]
     text = markdown([summary], {}, {})
-    assert "| c | o | custom | m | 0.01 | 0.0199 | 0.019999 | yes | 2 | 1.00 | 0.02 |" in text  # the bound's column
+    assert "| c | o | custom | 10.00 | 19.90 | 20.00 | yes | 2 | 1.00 | 20.00 |" in text  # the bound's column (mm)
     assert (
         "`escape_min` is 1e-06 m below `analytic_caged_max`: the escape is certified for the object eroded by "
         "δ = 2e-05 m, which narrows it by 2δ." in text

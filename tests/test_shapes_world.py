@@ -2,14 +2,14 @@
 
 import numpy as np
 import pytest
+from conftest import SCISSORS_SCAN
+from scenes import SPHERE_RADIUS, TABLE, parallel_plates
 
 from cageplan.geometry.shapes import Shape
 from cageplan.geometry.transforms import pose_matrix
 from cageplan.query import check_start
 from cageplan.scene import Body, Scene
 from cageplan.world import CollisionWorld
-from conftest import SCISSORS_SCAN
-from scenes import SPHERE_RADIUS, TABLE, parallel_plates
 
 IDENTITY = np.array([1.0, 0, 0, 0])
 
@@ -75,7 +75,9 @@ def test_real_penetration_names_the_pair():
     start = check_start(world, "ball")
     assert not start.ok
     assert start.pairs == ("table",)
-    assert start.message == "object 'ball' penetrates 'table' at the start pose (deeper than the contact tolerance 2e-05)"
+    assert (
+        start.message == "object 'ball' penetrates 'table' at the start pose (deeper than the contact tolerance 2e-05)"
+    )
 
 
 def test_mesh_inside_mesh_is_reported_as_enclosure():

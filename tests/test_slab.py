@@ -43,8 +43,9 @@ def slab_of(scene):
     world = CollisionWorld(scene, contact=tolerances["contact_tolerance"], margin=tolerances["margin"])
     start = check_start(world, scene.object.name)
     assert start.ok
-    return measure_slab(world.is_free, np.concatenate([start.position, start.quat]), scene.object_radius,
-                        tolerances["resolution"]), tolerances
+    return measure_slab(
+        world.is_free, np.concatenate([start.position, start.quat]), scene.object_radius, tolerances["resolution"]
+    ), tolerances
 
 
 def test_a_plate_under_a_lid_is_a_slab_of_the_lids_clearance(write_config):

@@ -2,13 +2,13 @@
 
 import numpy as np
 import pytest
+from conftest import REPO
 
 from cageplan.config import load_config
 from cageplan.errors import ConfigError
 from cageplan.query import QuerySettings, Verdict, run_query
 from cageplan.runner import Runner
 from cageplan.soft import soft_compressions, soft_hold
-from conftest import REPO
 
 RADIUS, PIN, SLEEVE = 20.0, 5.0, 2.0  # mm, as in examples/soft_grasp.yaml
 RIGID_THRESHOLD = (2 * RADIUS + 2 * PIN) / np.sqrt(2)  # pins' surfaces 40 mm apart
@@ -77,11 +77,17 @@ def test_a_soft_cage_needs_a_soft_layer(write_config):
     text = (REPO / "examples" / "soft_grasp.yaml").read_text().replace(", soft_layer: 2}", "}")
     with pytest.raises(ConfigError) as error:
         load_config(write_config(text))
-    assert error.value.problems == ["cages[0].effectors: a soft cage needs at least one effector with soft_layer > 0, got none"]
+    assert error.value.problems == [
+        "cages[0].effectors: a soft cage needs at least one effector with soft_layer > 0, got none"
+    ]
 
 
 def test_negative_soft_layer_is_a_config_error(write_config):
-    text = (REPO / "examples" / "soft_grasp.yaml").read_text().replace("[0, -1, 0], soft_layer: 2}", "[0, -1, 0], soft_layer: -2}")
+    text = (
+        (REPO / "examples" / "soft_grasp.yaml")
+        .read_text()
+        .replace("[0, -1, 0], soft_layer: 2}", "[0, -1, 0], soft_layer: -2}")
+    )
     with pytest.raises(ConfigError) as error:
         load_config(write_config(text))
     assert error.value.problems == ["cages[0].effectors[3].soft_layer: must be >= 0, got -2"]

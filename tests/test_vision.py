@@ -4,11 +4,11 @@ import cv2
 import numpy as np
 import pytest
 import trimesh
+from conftest import REPO, SCISSORS_SCAN
 
 from cageplan.config import load_config
 from cageplan.geometry.silhouette import handle_pair, through_holes, top_view
 from cageplan.vision import holes_from_image, render_top_view
-from conftest import REPO, SCISSORS_SCAN
 
 PPM = 4000.0  # 0.25 mm pixels
 
@@ -43,16 +43,18 @@ def test_ring_cage_placed_from_a_picture_matches_the_mesh_placement(tmp_path, wr
     text = f"""
 units: m
 objects:
-  scissors: {{mesh: {REPO / 'objects' / 'scissors_open.stl'}}}
+  scissors: {{mesh: {REPO / "objects" / "scissors_open.stl"}}}
 cages:
-  - {{name: mesh, type: ring, object: scissors, finger: {REPO / 'effectors' / 'ring_finger.yaml'}, separation: {{values: [0.005]}}}}
-  - {{name: picture, type: ring, object: scissors, finger: {REPO / 'effectors' / 'ring_finger.yaml'}, separation: {{values: [0.005]}},
+  - {{name: mesh, type: ring, object: scissors, finger: {REPO / "effectors" / "ring_finger.yaml"}, separation: {{values: [0.005]}}}}
+  - {{name: picture, type: ring, object: scissors, finger: {REPO / "effectors" / "ring_finger.yaml"}, separation: {{values: [0.005]}},
       top_view_image: {{file: top.png, pixels_per_metre: {PPM}, origin: [{camera.origin[0]}, {camera.origin[1]}]}}}}
 """
     cages = {c.name: c.family for c in load_config(write_config(text)).cages}
     for (_, a, _), (_, b, _) in zip(cages["picture"].fingers, cages["mesh"].fingers):
         assert np.linalg.norm(a - b) < 0.5 / PPM
-    assert cages["picture"].analytic["analytic_escape_lower"] == pytest.approx(cages["mesh"].analytic["analytic_escape_lower"], abs=1e-6)
+    assert cages["picture"].analytic["analytic_escape_lower"] == pytest.approx(
+        cages["mesh"].analytic["analytic_escape_lower"], abs=1e-6
+    )
 
 
 def test_unreadable_picture_is_a_config_error(tmp_path, write_config):
@@ -62,9 +64,9 @@ def test_unreadable_picture_is_a_config_error(tmp_path, write_config):
     text = f"""
 units: m
 objects:
-  scissors: {{mesh: {REPO / 'objects' / 'scissors_open.stl'}}}
+  scissors: {{mesh: {REPO / "objects" / "scissors_open.stl"}}}
 cages:
-  - {{name: picture, type: ring, object: scissors, finger: {REPO / 'effectors' / 'ring_finger.yaml'}, separation: {{values: [0.005]}},
+  - {{name: picture, type: ring, object: scissors, finger: {REPO / "effectors" / "ring_finger.yaml"}, separation: {{values: [0.005]}},
       top_view_image: {{file: top.png, pixels_per_metre: 4000, origin: [0, 0]}}}}
 """
     with pytest.raises(ConfigError) as error:
@@ -86,4 +88,7 @@ def test_holes_command_lists_the_holes_of_a_picture(tmp_path, capsys):
     assert centres[0] == pytest.approx((-0.058, 0.020), abs=2e-4)
     assert centres[1] == pytest.approx((-0.058, -0.020), abs=2e-4)
     assert main(["holes", str(tmp_path / "missing.png"), "--pixels-per-metre", "4000"]) == 2
-    assert capsys.readouterr().err == f"error: command line: 1 configuration error\n  {tmp_path / 'missing.png'}: image file not found\n"
+    assert (
+        capsys.readouterr().err
+        == f"error: command line: 1 configuration error\n  {tmp_path / 'missing.png'}: image file not found\n"
+    )

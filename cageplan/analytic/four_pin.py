@@ -224,7 +224,9 @@ def rank_placements(hull: np.ndarray, width: float, gripper: FourPinGripper, pos
     return [Placement(float(poses[i, 0]), float(poses[i, 1]), float(poses[i, 2]), float(margin[i])) for i in order]
 
 
-def squeeze_stop(hull: np.ndarray, gripper: FourPinGripper, poses: np.ndarray, steps: int = 400) -> tuple[np.ndarray, np.ndarray]:
+def squeeze_stop(
+    hull: np.ndarray, gripper: FourPinGripper, poses: np.ndarray, steps: int = 400
+) -> tuple[np.ndarray, np.ndarray]:
     """Opening at which the closing pins first touch the projection (the attractive function).
 
     Both pin pairs close together (``closed_by``), sampled in ``steps`` steps.
@@ -294,7 +296,9 @@ class AttractiveRegion:
 def attractive_region(hull, gripper: FourPinGripper, yaw_deg, offsets, steps: int = 200) -> AttractiveRegion:
     """The squeeze-stop (attractive) function on a yaw x offset grid (offsets along the gripper x axis)."""
     yaw_deg, offsets = np.asarray(yaw_deg, float), np.asarray(offsets, float)
-    poses = np.array([(-dx * np.cos(np.radians(-y)), -dx * np.sin(np.radians(-y)), -y) for y in yaw_deg for dx in offsets])
+    poses = np.array(
+        [(-dx * np.cos(np.radians(-y)), -dx * np.sin(np.radians(-y)), -y) for y in yaw_deg for dx in offsets]
+    )
     stop, touching = squeeze_stop(hull, gripper, poses, steps)
     shape = (len(yaw_deg), len(offsets))
     return AttractiveRegion(yaw_deg, offsets, stop.reshape(shape), touching.reshape(shape))

@@ -22,6 +22,7 @@ import numpy as np
 
 log = logging.getLogger(__name__)
 
+
 def cup_pair_caged_max(length: float, radius_a: float, radius_b: float) -> float | None:
     """Sufficient caging bound of a vertex–vertex pair in two hemispherical cups.
 
@@ -204,7 +205,8 @@ def trough_pair_caged_max(
     for fraction_a in SEGMENT_FRACTIONS:
         for fraction_b in SEGMENT_FRACTIONS:
             segments = [
-                _in_trough(span, trough, fraction) for span, trough, fraction in zip(spans, troughs, (fraction_a, fraction_b))
+                _in_trough(span, trough, fraction)
+                for span, trough, fraction in zip(spans, troughs, (fraction_a, fraction_b))
             ]
             bound = _segment_bound(length, cos_angle, segments, troughs)
             if bound is None:

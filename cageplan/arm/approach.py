@@ -190,7 +190,9 @@ def shortcut(waypoints: np.ndarray, is_valid, step: float = RECHECK_STEP) -> np.
     return np.array(kept)
 
 
-def plan_joint_path(world: RobotWorld, q_start, q_goal, time_limit: float = 2.0, planner: str = "RRTConnect") -> JointPath:
+def plan_joint_path(
+    world: RobotWorld, q_start, q_goal, time_limit: float = 2.0, planner: str = "RRTConnect"
+) -> JointPath:
     """Plan from ``q_start`` to ``q_goal``, then shortcut with densely checked segments (:func:`shortcut`).
 
     Raises
@@ -256,6 +258,7 @@ def plan_joint_path(world: RobotWorld, q_start, q_goal, time_limit: float = 2.0,
     elapsed = time.perf_counter() - began
     if waypoints is None:
         raise PlanningFailure(
-            f"the planned approach path fails the dense check (every {RECHECK_STEP:g} rad) between two of its {len(planned)} states"
+            f"the planned approach path fails the dense check (every {RECHECK_STEP:g} rad) between two of its "
+            f"{len(planned)} states"
         )
     return JointPath(waypoints, elapsed, world.checks - checks_before)

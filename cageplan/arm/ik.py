@@ -117,7 +117,9 @@ def _errors(robot, q, targets):
     return np.concatenate(rows), pos_err, rot_err
 
 
-def dls_ik(robot, targets, q0, *, damping=0.01, tolerance=1e-5, rotation_tolerance=1e-4, max_iterations=300, active=None) -> IKResult:
+def dls_ik(
+    robot, targets, q0, *, damping=0.01, tolerance=1e-5, rotation_tolerance=1e-4, max_iterations=300, active=None
+) -> IKResult:
     """Damped least squares for several targets at once, within the joint limits.
 
     Parameters

@@ -41,7 +41,19 @@ from .robot import load_robot
 
 log = logging.getLogger(__name__)
 
-PLAN_KEYS = ("robot", "base", "cage", "margin", "initial", "effector_links", "approach_height", "time_limit", "squeeze_steps", "standoff", "ik_restarts")
+PLAN_KEYS = (
+    "robot",
+    "base",
+    "cage",
+    "margin",
+    "initial",
+    "effector_links",
+    "approach_height",
+    "time_limit",
+    "squeeze_steps",
+    "standoff",
+    "ik_restarts",
+)
 
 
 @dataclass
@@ -149,8 +161,10 @@ def _summary_caged_max(path: Path, cage_name: str):
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError, AttributeError, ValueError) as exc:
         reason = f"{type(exc).__name__}: {exc}" if not isinstance(exc, json.JSONDecodeError) else f"not JSON ({exc})"
         raise ConfigError(
-            [f"cage.summary: {path} is not a summary.json written by cageplan verify ({reason}); "
-             "expected {\"cages\": [{\"cage\": ..., \"caged_max\": ...}, ...]}"],
+            [
+                f"cage.summary: {path} is not a summary.json written by cageplan verify ({reason}); "
+                'expected {"cages": [{"cage": ..., "caged_max": ...}, ...]}'
+            ],
             source="plan",
         ) from None
     return value
@@ -173,25 +187,53 @@ def run_one(settings: dict, out_dir: Path, stdout) -> None:
     config = load_config(settings["cage_config"])
     cages = {c.name: c for c in config.cages}
     if settings["cage_name"] not in cages:
-        raise ConfigError([f"cage.name: no cage {settings['cage_name']!r} in {settings['cage_config'].name}; cages: {', '.join(cages)}"], source=str(path))
+        raise ConfigError(
+            [
+                f"cage.name: no cage {settings['cage_name']!r} in {settings['cage_config'].name}; cages: "
+                f"{', '.join(cages)}"
+            ],
+            source=str(path),
+        )
     cage = cages[settings["cage_name"]]
     robot = load_robot(settings["robot"], base=settings["base"])
     for link in settings["effector_links"]:
         if link not in robot.links:
-            raise ConfigError([f"effector_links: robot {robot.name!r} has no link {link!r}; links: {', '.join(robot.links)}"], source=str(path))
+            raise ConfigError(
+                [f"effector_links: robot {robot.name!r} has no link {link!r}; links: {', '.join(robot.links)}"],
+                source=str(path),
+            )
     initial = np.asarray(settings["initial"], dtype=np.float64) if settings["initial"] is not None else None
     if initial is None or initial.shape != (robot.dof,):
-        raise ConfigError([f"initial: must be a list of {robot.dof} joint values ({', '.join(robot.actuated)}), got {settings['initial']!r}"], source=str(path))
+        raise ConfigError(
+            [
+                f"initial: must be a list of {robot.dof} joint values ({', '.join(robot.actuated)}), got "
+                f"{settings['initial']!r}"
+            ],
+            source=str(path),
+        )
     caged_max = _caged_max(settings, cage, config)
     s_pre = caged_max - settings["margin"]
     planner = {"ring": RingPlan, "four-pin": FourPinPlan}.get(cage.type, EffectorTrackingPlan)
     phases, notes = planner(robot, cage, settings, s_pre, caged_max).run(initial)
     trajectory = time_parameterize(robot, np.vstack([p.waypoints for p in phases]))
-    write_trajectory(out_dir, robot, trajectory, phases, notes | {
-        "cage": {"config": os.path.relpath(settings["cage_config"]), "name": cage.name, "type": cage.type, "caged_max": caged_max, "s_pre": s_pre},
-        "robot": robot.name,
-        "total_planning_s": round(time.perf_counter() - began, 4),
-    })
+    write_trajectory(
+        out_dir,
+        robot,
+        trajectory,
+        phases,
+        notes
+        | {
+            "cage": {
+                "config": os.path.relpath(settings["cage_config"]),
+                "name": cage.name,
+                "type": cage.type,
+                "caged_max": caged_max,
+                "s_pre": s_pre,
+            },
+            "robot": robot.name,
+            "total_planning_s": round(time.perf_counter() - began, 4),
+        },
+    )
     stdout.write(
         f"{cage.name}: s_pre {s_pre:.6g} (caged_max {caged_max:.6g}); "
         + ", ".join(f"{p.name} {len(p.waypoints)} waypoints in {p.seconds * 1000:.1f} ms" for p in phases)
@@ -223,9 +265,13 @@ class _Plan:
             if result.converged and not self.world.colliding(result.q):
                 return result, time.perf_counter() - began
         if best.converged:
-            raise PlanningFailure(f"every IK solution for the {label} collides ({restarts + 1} starts): {self.world.colliding(best.q)[:3]}")
+            raise PlanningFailure(
+                f"every IK solution for the {label} collides ({restarts + 1} starts): "
+                f"{self.world.colliding(best.q)[:3]}"
+            )
         raise PlanningFailure(
-            f"no IK for the {label}: residual {best.position_residual:.3g} m, {np.degrees(best.rotation_residual):.3g} deg "
+            f"no IK for the {label}: residual {best.position_residual:.3g} m, "
+            f"{np.degrees(best.rotation_residual):.3g} deg "
             f"after {restarts + 1} starts"
         )
 
@@ -241,16 +287,26 @@ class _DownwardGripperPlan(_Plan):
 
     def come_down(self, q, centre_xy, rotation, tip_offset, tip_height, arm):
         """Approach path to above the object, then the straight insertion down to ``tip_height``."""
+
         def palm_target(height):
-            return IKTarget("palm", pose_matrix([centre_xy[0], centre_xy[1], self.family.table_top + height + tip_offset], rotation))
+            return IKTarget(
+                "palm", pose_matrix([centre_xy[0], centre_xy[1], self.family.table_top + height + tip_offset], rotation)
+            )
 
         above = tip_height + self.settings["approach_height"]
-        ik_above, ik_seconds = self.solve([palm_target(above)], q, active=arm, label="approach pose above the object",
-                                          restarts=self.settings["ik_restarts"])
+        ik_above, ik_seconds = self.solve(
+            [palm_target(above)],
+            q,
+            active=arm,
+            label="approach pose above the object",
+            restarts=self.settings["ik_restarts"],
+        )
         path = plan_joint_path(self.world, q, ik_above.q, self.settings["time_limit"])
         insertion, tracking_s, q_insert = [ik_above.q], 0.0, ik_above.q
         for height in np.linspace(above, tip_height, 11)[1:]:
-            result, seconds = self.solve([palm_target(height)], q_insert, active=arm, label=f"insertion at tip height {height:.4g}")
+            result, seconds = self.solve(
+                [palm_target(height)], q_insert, active=arm, label=f"insertion at tip height {height:.4g}"
+            )
             tracking_s += seconds
             q_insert = result.q
             insertion.append(q_insert)
@@ -261,18 +317,35 @@ class _DownwardGripperPlan(_Plan):
                 raise PlanningFailure(f"insertion collides on the way down to tip height {tip_height:.4g}: {hits[:3]}")
         return ik_above, ik_seconds, path, insertion, tracking_s
 
-    def report(self, ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, half_values, quantity):
+    def report(
+        self, ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, half_values, quantity
+    ):
         """Phases and summary notes of a come-down-and-close plan; separations are twice the joint values."""
         values = [2 * v for v in half_values]
         phases = [
-            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
+            Phase(
+                "approach",
+                densify(path.waypoints),
+                path.plan_time_s,
+                {"waypoints_planned": len(path.waypoints), "checks": path.checks},
+            ),
             Phase("insertion", insertion[1:], tracking_s),
-            Phase("squeeze", squeeze, squeeze_s, {"contact": {quantity: 2 * contact["value"], "links": contact["links"]}}),
+            Phase(
+                "squeeze", squeeze, squeeze_s, {"contact": {quantity: 2 * contact["value"], "links": contact["links"]}}
+            ),
         ]
         notes = {
-            "pre_shape_ik": {"seconds": round(ik_seconds, 5), "position_residual": ik_above.position_residual,
-                             "rotation_residual": ik_above.rotation_residual, "iterations": ik_above.iterations},
-            "squeeze_separation": {"quantity": quantity, "values": values, "monotone": bool(np.all(np.diff(values) <= 0))},
+            "pre_shape_ik": {
+                "seconds": round(ik_seconds, 5),
+                "position_residual": ik_above.position_residual,
+                "rotation_residual": ik_above.rotation_residual,
+                "iterations": ik_above.iterations,
+            },
+            "squeeze_separation": {
+                "quantity": quantity,
+                "values": values,
+                "monotone": bool(np.all(np.diff(values) <= 0)),
+            },
         }
         return phases, notes
 
@@ -286,7 +359,12 @@ class _DownwardGripperPlan(_Plan):
             squeeze.append(q_next)
             touching = [f for f in contact_links if self.world.distance(q_next, f, self.family.object.name) <= 1e-4]
             if touching:
-                return np.array(squeeze[1:]), time.perf_counter() - began, {"value": float(value), "links": touching}, list(values[: len(squeeze)])
+                return (
+                    np.array(squeeze[1:]),
+                    time.perf_counter() - began,
+                    {"value": float(value), "links": touching},
+                    list(values[: len(squeeze)]),
+                )
         raise PlanningFailure("the gripper closed fully without touching the object: the squeeze never reaches a grasp")
 
 
@@ -309,12 +387,18 @@ class RingPlan(_DownwardGripperPlan):
         poses = robot.forward(q)
         tip_offset = float((poses[links[0]][:3, 3] - poses["palm"][:3, 3]) @ poses["palm"][:3, 2])
         middle = 0.5 * (fingers[0] + fingers[1])
-        ik_above, ik_seconds, path, insertion, tracking_s = self.come_down(q, middle, rotation, tip_offset, self.s_pre, arm)
+        ik_above, ik_seconds, path, insertion, tracking_s = self.come_down(
+            q, middle, rotation, tip_offset, self.s_pre, arm
+        )
         finger_links = [robot.chain(link)[-1].parent if not robot.collisions.get(link) else link for link in links]
         lower = robot.limits()[0][robot.index(finger_joints[0])]
         half_spreads = np.linspace(0.5 * spread, lower, self.settings["squeeze_steps"])
-        squeeze, squeeze_s, contact, values = self.close(insertion[-1], [(n, 1.0) for n in finger_joints], half_spreads, finger_links)
-        phases, notes = self.report(ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, values, "spread")
+        squeeze, squeeze_s, contact, values = self.close(
+            insertion[-1], [(n, 1.0) for n in finger_joints], half_spreads, finger_links
+        )
+        phases, notes = self.report(
+            ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, values, "spread"
+        )
         notes["tip_height"] = {"value": self.s_pre, "caged_max": self.caged_max, "kept": self.s_pre <= self.caged_max}
         return phases, notes
 
@@ -326,7 +410,9 @@ class FourPinPlan(_DownwardGripperPlan):
         robot = self.robot
         pins = [j for j in robot.joints if j.kind == "prismatic" and j.child.startswith("pin")]
         if len(pins) != 4:
-            raise PlanningFailure(f"four-pin plans need a robot with four prismatic pin joints, {robot.name!r} has {len(pins)}")
+            raise PlanningFailure(
+                f"four-pin plans need a robot with four prismatic pin joints, {robot.name!r} has {len(pins)}"
+            )
         arm = [i for i, n in enumerate(robot.actuated) if n not in {j.name for j in pins}]
         q = initial.copy()
         for j in pins:
@@ -337,11 +423,17 @@ class FourPinPlan(_DownwardGripperPlan):
         poses = robot.forward(q)
         tip = poses[pins[0].child] @ pose_matrix([0, 0, robot.collisions[pins[0].child][0][0].param("height") + 0.01])
         tip_offset = float((tip[:3, 3] - poses["palm"][:3, 3]) @ poses["palm"][:3, 2])
-        ik_above, ik_seconds, path, insertion, tracking_s = self.come_down(q, self.family.centre, rotation, tip_offset, 0.0005, arm)
+        ik_above, ik_seconds, path, insertion, tracking_s = self.come_down(
+            q, self.family.centre, rotation, tip_offset, 0.0005, arm
+        )
         lower = max(robot.limits()[0][robot.index(j.name)] for j in pins)
         openings = np.linspace(0.5 * self.s_pre, lower, self.settings["squeeze_steps"])
-        squeeze, squeeze_s, contact, values = self.close(insertion[-1], [(j.name, 1.0) for j in pins], openings, [j.child for j in pins])
-        phases, notes = self.report(ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, values, "opening")
+        squeeze, squeeze_s, contact, values = self.close(
+            insertion[-1], [(j.name, 1.0) for j in pins], openings, [j.child for j in pins]
+        )
+        phases, notes = self.report(
+            ik_above, ik_seconds, path, insertion, tracking_s, squeeze, squeeze_s, contact, values, "opening"
+        )
         separation = notes["squeeze_separation"]
         separation.update(caged_max=self.caged_max, all_within_cage=bool(max(separation["values"]) <= self.caged_max))
         return phases, notes
@@ -371,7 +463,7 @@ class EffectorTrackingPlan(_Plan):
         return targets
 
     def contact_separation(self) -> float:
-        """The cage's contact separation, or for custom cages the first ``s`` below ``s_pre`` where an effector touches."""
+        """Contact separation; custom cages: the first ``s`` below ``s_pre`` where an effector touches."""
         if self.family.contact_separation is not None:
             return float(self.family.contact_separation)
         from ..geometry.transforms import matrix_to_quat
@@ -382,12 +474,16 @@ class EffectorTrackingPlan(_Plan):
             world = CollisionWorld(self.family.scene(separation))
             if world.clearance(pose[:3, 3], matrix_to_quat(pose[:3, :3])) <= 1e-4:
                 return float(separation)
-        raise PlanningFailure(f"no effector touches the object for any s in [0, {self.s_pre:.6g}]: the squeeze never reaches a grasp")
+        raise PlanningFailure(
+            f"no effector touches the object for any s in [0, {self.s_pre:.6g}]: the squeeze never reaches a grasp"
+        )
 
     def run(self, initial):
         count = len(self.family.effectors_at(self.s_pre))
         if len(self.settings["effector_links"]) > count:
-            raise PlanningFailure(f"{len(self.settings['effector_links'])} effector links for a cage with {count} effectors")
+            raise PlanningFailure(
+                f"{len(self.settings['effector_links'])} effector links for a cage with {count} effectors"
+            )
         contact = self.contact_separation()
         if self.s_pre < contact:
             raise PlanningFailure(
@@ -404,17 +500,32 @@ class EffectorTrackingPlan(_Plan):
             q = result.q
             hits = self.world.colliding(q)
             if hits:
-                raise PlanningFailure(f"the robot cannot follow the squeeze: collision at s = {separation:.4g}: {hits[:3]}")
+                raise PlanningFailure(
+                    f"the robot cannot follow the squeeze: collision at s = {separation:.4g}: {hits[:3]}"
+                )
             squeeze.append(q)
         phases = [
-            Phase("approach", densify(path.waypoints), path.plan_time_s, {"waypoints_planned": len(path.waypoints), "checks": path.checks}),
+            Phase(
+                "approach",
+                densify(path.waypoints),
+                path.plan_time_s,
+                {"waypoints_planned": len(path.waypoints), "checks": path.checks},
+            ),
             Phase("squeeze", np.array(squeeze), tracking_s, {"contact": {"separation": contact}}),
         ]
         notes = {
-            "pre_shape_ik": {"seconds": round(pre_s, 5), "position_residual": pre.position_residual, "iterations": pre.iterations},
-            "squeeze_separation": {"quantity": "effector separation", "values": separations.tolist(),
-                                   "monotone": bool(np.all(np.diff(separations) <= 0)), "caged_max": self.caged_max,
-                                   "all_within_cage": bool(np.all(separations <= self.caged_max))},
+            "pre_shape_ik": {
+                "seconds": round(pre_s, 5),
+                "position_residual": pre.position_residual,
+                "iterations": pre.iterations,
+            },
+            "squeeze_separation": {
+                "quantity": "effector separation",
+                "values": separations.tolist(),
+                "monotone": bool(np.all(np.diff(separations) <= 0)),
+                "caged_max": self.caged_max,
+                "all_within_cage": bool(np.all(separations <= self.caged_max)),
+            },
         }
         return phases, notes
 
@@ -440,12 +551,26 @@ def write_trajectory(out_dir: Path, robot, trajectory: np.ndarray, phases, summa
     lines = [",".join(header)] + [",".join(f"{v:.9g}" for v in row) for row in trajectory]
     (out_dir / "trajectory.csv").write_text("\n".join(lines) + "\n")
     (out_dir / "trajectory.json").write_text(
-        json.dumps({"joint_names": robot.actuated, "time_s": trajectory[:, 0].tolist(), "positions": trajectory[:, 1:].tolist()}) + "\n"
+        json.dumps(
+            {
+                "joint_names": robot.actuated,
+                "time_s": trajectory[:, 0].tolist(),
+                "positions": trajectory[:, 1:].tolist(),
+            }
+        )
+        + "\n"
     )
     boundaries, start = [], 0
     for phase in phases:
-        boundaries.append({"phase": phase.name, "first_waypoint": start, "waypoints": len(phase.waypoints),
-                           "planning_s": round(phase.seconds, 5), **phase.notes})
+        boundaries.append(
+            {
+                "phase": phase.name,
+                "first_waypoint": start,
+                "waypoints": len(phase.waypoints),
+                "planning_s": round(phase.seconds, 5),
+                **phase.notes,
+            }
+        )
         start += len(phase.waypoints)
     summary = {**summary, "phases": boundaries, "duration_s": float(trajectory[-1, 0])}
     (out_dir / "plan_summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")

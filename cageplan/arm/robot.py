@@ -206,7 +206,11 @@ def load_robot(path, base=None) -> RobotModel:
         raise GeometryError(f"{path}: URDF file not found")
     try:
         urdf = yourdfpy.URDF.load(
-            str(path), build_scene_graph=False, load_meshes=False, build_collision_scene_graph=False, load_collision_meshes=False
+            str(path),
+            build_scene_graph=False,
+            load_meshes=False,
+            build_collision_scene_graph=False,
+            load_collision_meshes=False,
         )
     except Exception as exc:  # yourdfpy/lxml raise many types for bad files
         raise GeometryError(f"{path}: not a readable URDF ({type(exc).__name__}: {exc})") from None

@@ -86,7 +86,9 @@ def load_gripper(problems, key, value) -> GripperSpec | None:
     path, raw = loaded
     before = len(problems.items)
     problems.mapping(key, raw, GRIPPER_KEYS, required=GRIPPER_KEYS[2:])
-    values = {k: problems.number(f"{key} ({path.name}).{k}", raw[k], positive=True) for k in GRIPPER_KEYS[2:] if k in raw}
+    values = {
+        k: problems.number(f"{key} ({path.name}).{k}", raw[k], positive=True) for k in GRIPPER_KEYS[2:] if k in raw
+    }
     if len(problems.items) > before or len(values) < 4 or None in values.values():
         return None
     return GripperSpec(**values)

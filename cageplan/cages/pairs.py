@@ -87,7 +87,8 @@ class PairCageType:
             if effector is not None and effector.kind not in allowed:
                 problems.add(
                     f"{path}.effectors[{side}]",
-                    f"a {self.kind} cage needs {' or '.join(allowed)} on this side, got {effector.kind} ({effector.path.name})",
+                    f"a {self.kind} cage needs {' or '.join(allowed)} on this side, got {effector.kind} "
+                    f"({effector.path.name})",
                 )
                 effectors[side] = None
         choice = raw.get("pair", "auto")
@@ -106,21 +107,32 @@ class PairCageType:
             separations = [p.separation for p in pairs]
             index = int(np.argmax(separations) if self.kind == "vertex-vertex" else np.argmin(separations))
         elif choice >= len(pairs):
-            problems.add(f"{path}.pair", f"object {obj.name!r} has {len(pairs)} {self.kind} pairs (0..{len(pairs) - 1}), got {choice}")
+            problems.add(
+                f"{path}.pair",
+                f"object {obj.name!r} has {len(pairs)} {self.kind} pairs (0..{len(pairs) - 1}), got {choice}",
+            )
             return None
         else:
             index = choice
         pair = pairs[index]
         body = centred_object(obj.name, obj.shape, object_pose)
         frames = [object_pose @ label.frame for label in pair.labels]
-        shapes = [(f"{self.kind.split('-')[side]}-effector{side + 1}", e.shape, e.offset) for side, e in enumerate(effectors)]
-        back_offs = [_touching_offset(body, frames[k], shapes[k][1], shapes[k][2], f"{path}.effectors[{k}]") for k in range(2)]
+        shapes = [
+            (f"{self.kind.split('-')[side]}-effector{side + 1}", e.shape, e.offset) for side, e in enumerate(effectors)
+        ]
+        back_offs = [
+            _touching_offset(body, frames[k], shapes[k][1], shapes[k][2], f"{path}.effectors[{k}]") for k in range(2)
+        ]
         # fold each back-off into its frame so that s = contact_separation touches on both sides
         frames = [frames[k] @ pose_matrix([0.0, 0.0, -back_offs[k]]) for k in range(2)]
         contact = float(pair.separation + sum(back_offs))
         analytic = {"pair_length": float(pair.separation)}
         radii = [e.params["radius"] if e.kind == "hemispherical_cup" else None for e in effectors]
-        if self.kind == "vertex-vertex" and None not in radii and max(abs(b) for b in back_offs) <= 1e-5 * pair.separation:
+        if (
+            self.kind == "vertex-vertex"
+            and None not in radii
+            and max(abs(b) for b in back_offs) <= 1e-5 * pair.separation
+        ):
             bound = cup_pair_caged_max(pair.separation, radii[0], radii[1])
             if bound is not None:
                 analytic["analytic_caged_max"] = bound
@@ -138,7 +150,15 @@ class PairCageType:
             bound = _edge_edge_bound(obj.shape, vertices, pair, troughs, back_offs)
             if bound is not None:
                 analytic["analytic_caged_max"] = bound
-        log.info("%s: %s pair %d of %d, length %.6g, contact %.6g", path, self.kind, index, len(pairs), pair.separation, contact)
+        log.info(
+            "%s: %s pair %d of %d, length %.6g, contact %.6g",
+            path,
+            self.kind,
+            index,
+            len(pairs),
+            pair.separation,
+            contact,
+        )
         return PairFamily(
             object=body,
             environment=tuple(Body(b.name, b.shape, b.pose) for b in environment),

@@ -80,7 +80,9 @@ def build(problems, path, raw, obj, object_pose, environment):
     if holes_raw != "auto" and not (
         isinstance(holes_raw, list) and holes_raw and all(isinstance(i, int) and i >= 0 for i in holes_raw)
     ):
-        problems.add(f"{path}.holes", f"must be 'auto' or a list of hole indices (largest hole first), got {holes_raw!r}")
+        problems.add(
+            f"{path}.holes", f"must be 'auto' or a list of hole indices (largest hole first), got {holes_raw!r}"
+        )
         holes_raw = None
     thickness = {}
     for key in ("palm_thickness", "table_thickness"):
@@ -89,12 +91,18 @@ def build(problems, path, raw, obj, object_pose, environment):
     tip_height = None
     if mode == "spread":
         if "tip_height" not in raw:
-            problems.add(f"{path}.tip_height", "required key is missing (mode: spread closes the fingers at a fixed tip height)")
+            problems.add(
+                f"{path}.tip_height", "required key is missing (mode: spread closes the fingers at a fixed tip height)"
+            )
         else:
             tip_height = problems.number(f"{path}.tip_height", raw["tip_height"], nonnegative=True)
     elif "tip_height" in raw:
-        problems.add(f"{path}.tip_height", "only used with mode: spread (in height mode the separation is the tip height)")
-    camera_spec = _parse_image(problems, f"{path}.top_view_image", raw.get("top_view_image")) if "top_view_image" in raw else None
+        problems.add(
+            f"{path}.tip_height", "only used with mode: spread (in height mode the separation is the tip height)"
+        )
+    camera_spec = (
+        _parse_image(problems, f"{path}.top_view_image", raw.get("top_view_image")) if "top_view_image" in raw else None
+    )
     if finger is None or obj is None or holes_raw is None or ("top_view_image" in raw and camera_spec is None):
         return None
     if mode == "spread" and tip_height is None:
@@ -238,7 +246,9 @@ def _parse_image(problems, path, raw):
     from ..errors import GeometryError
     from ..vision import TopViewCamera, load_image
 
-    raw = problems.mapping(path, raw, ("file", "pixels_per_metre", "origin"), required=("file", "pixels_per_metre", "origin"))
+    raw = problems.mapping(
+        path, raw, ("file", "pixels_per_metre", "origin"), required=("file", "pixels_per_metre", "origin")
+    )
     if raw is None or not all(k in raw for k in ("file", "pixels_per_metre", "origin")):
         return None
     scale = problems.number(f"{path}.pixels_per_metre", raw["pixels_per_metre"], positive=True)

@@ -98,7 +98,9 @@ def decompose(mesh, params: DecompositionParams | None = None) -> tuple[Shape, D
             arrays[f"v{i}"], arrays[f"f{i}"] = piece.vertices, piece.faces
         np.savez(path, **arrays)
     report = _report(mesh, pieces)
-    log.info("CoACD: %d pieces, max outside %.3g, volume ratio %.3f", report.pieces, report.max_outside, report.volume_ratio)
+    log.info(
+        "CoACD: %d pieces, max outside %.3g, volume ratio %.3f", report.pieces, report.max_outside, report.volume_ratio
+    )
     return Shape(kind="convex", mesh=mesh, pieces=tuple(pieces), source="coacd"), report
 
 

@@ -206,7 +206,10 @@ class Shape:
         mesh = None
         if self.mesh is not None:
             mesh = (np.asarray(self.mesh.vertices, dtype=np.float64), np.asarray(self.mesh.faces, dtype=np.int64))
-        return (_rebuild_shape, (self.kind, self.params, mesh, self.pieces, self.source, self.__dict__.get("_mesh_thinnest")))
+        return (
+            _rebuild_shape,
+            (self.kind, self.params, mesh, self.pieces, self.source, self.__dict__.get("_mesh_thinnest")),
+        )
 
     # -- transformations ----------------------------------------------------
     def translated(self, offset) -> "Shape":

@@ -35,7 +35,8 @@ def _load(args):
         cells = args.steps**2 * args.yaws * args.offsets
         if cells > DEFAULT_LIMITS.fourpin_grid_cells:
             problems.append(
-                f"--steps, --yaws, --offsets: the placement grid has {args.steps}^2 x {args.yaws} x {args.offsets} = {cells} cells, "
+                f"--steps, --yaws, --offsets: the placement grid has {args.steps}^2 x {args.yaws} x "
+                f"{args.offsets} = {cells} cells, "
                 f"more than the limit of {DEFAULT_LIMITS.fourpin_grid_cells}"
             )
     if not 0 < args.tilt < 90:
@@ -49,7 +50,8 @@ def _load(args):
             least = 4 * args.pin_radius / np.hypot(1.0, args.ratio)
             problems.append(
                 f"--opening: the pins would overlap (gap between neighbouring pins {gripper.gap:g}); "
-                f"expected an opening greater than {least:g} for --pin-radius {args.pin_radius:g} and --ratio {args.ratio:g}, "
+                f"expected an opening greater than {least:g} for --pin-radius {args.pin_radius:g} and --ratio "
+                f"{args.ratio:g}, "
                 f"got {args.opening:g}"
             )
     if problems:
@@ -85,8 +87,10 @@ def run_fourpin(args, stdout) -> int:
         for j, p in enumerate(grid.pitch_deg)
     ]
     write_csv(out / "width.csv", rows)
-    lines = [f"{args.mesh.name}: projection width over {args.steps} x {args.steps} (roll, pitch) in {width_s:.3f} s; "
-             f"w in [{grid.width.min():.6g}, {grid.width.max():.6g}]"]
+    lines = [
+        f"{args.mesh.name}: projection width over {args.steps} x {args.steps} (roll, pitch) in {width_s:.3f} s; "
+        f"w in [{grid.width.min():.6g}, {grid.width.max():.6g}]"
+    ]
     if args.fourpin_command == "width":
         plot_width_map(grid, out / "width.png", f"{args.mesh.stem}: projection width")
         stdout.write("\n".join(lines + [f"written: {out / 'width.csv'}, {out / 'width.png'}"]) + "\n")
@@ -112,14 +116,16 @@ def run_fourpin(args, stdout) -> int:
         "width_s": round(width_s, 4),
         "full_grid_s": round(width_s + table_s, 4),
     }
-    lines.append(f"gap g = {gripper.gap:.6g}; caged (w > g) in {100 * region.mean():.1f} % of (roll, pitch); full "
-                 f"{'x'.join(map(str, summary['grid']))} grid in {width_s + table_s:.3f} s, caged {100 * table.mean():.1f} %")
+    lines.append(
+        f"gap g = {gripper.gap:.6g}; caged (w > g) in {100 * region.mean():.1f} % of (roll, pitch); full "
+        f"{'x'.join(map(str, summary['grid']))} grid in {width_s + table_s:.3f} s, caged {100 * table.mean():.1f} %"
+    )
     if args.fourpin_command == "region":
         (out / "region_summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         stdout.write("\n".join(lines + [f"written: {out}/region.csv, region.png, region_summary.json"]) + "\n")
         return 0
 
-    flat = grid.hulls[np.argmin(np.abs(grid.roll_deg))*len(grid.pitch_deg) + np.argmin(np.abs(grid.pitch_deg))]
+    flat = grid.hulls[np.argmin(np.abs(grid.roll_deg)) * len(grid.pitch_deg) + np.argmin(np.abs(grid.pitch_deg))]
     flat_width = float(grid.width[np.argmin(np.abs(grid.roll_deg)), np.argmin(np.abs(grid.pitch_deg))])
     placements = rank_placements(flat, flat_width, gripper, poses)
     write_csv(out / "placements.csv", [p.__dict__ for p in placements])
@@ -127,19 +133,37 @@ def run_fourpin(args, stdout) -> int:
     start = (len(region_a.yaw_deg) // 2, len(region_a.offsets) // 2)
     bottom = region_a.descend(*start)
     form_closure = bool(region_a.touching[bottom] == 4)
-    plot_attractive_region(region_a.yaw_deg, region_a.offsets, region_a.stop, gripper.opening_a, out / "attractive.png",
-                           f"{args.mesh.stem}: squeeze-stop opening (basin bottom: {region_a.touching[bottom]} pins touch)",
-                           start=(region_a.yaw_deg[start[0]], region_a.offsets[start[1]]))
+    plot_attractive_region(
+        region_a.yaw_deg,
+        region_a.offsets,
+        region_a.stop,
+        gripper.opening_a,
+        out / "attractive.png",
+        f"{args.mesh.stem}: squeeze-stop opening (basin bottom: {region_a.touching[bottom]} pins touch)",
+        start=(region_a.yaw_deg[start[0]], region_a.offsets[start[1]]),
+    )
     summary.update(
         placements=len(placements),
         best_placement=placements[0].__dict__ if placements else None,
-        basin_bottom={"yaw_deg": float(region_a.yaw_deg[bottom[0]]), "offset": float(region_a.offsets[bottom[1]]),
-                      "pins_touching": int(region_a.touching[bottom]), "form_closure": form_closure},
+        basin_bottom={
+            "yaw_deg": float(region_a.yaw_deg[bottom[0]]),
+            "offset": float(region_a.offsets[bottom[1]]),
+            "pins_touching": int(region_a.touching[bottom]),
+            "form_closure": form_closure,
+        },
     )
     (out / "placement_summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    best = f"best margin {placements[0].margin:.4g} at ({placements[0].x:.4g}, {placements[0].y:.4g}, yaw {placements[0].yaw_deg:g})" if placements else "none"
+    best = (
+        f"best margin {placements[0].margin:.4g} at ({placements[0].x:.4g}, {placements[0].y:.4g}, yaw "
+        f"{placements[0].yaw_deg:g})"
+        if placements
+        else "none"
+    )
     lines.append(f"{len(placements)} caging placements of {len(poses)}; {best}")
-    lines.append(f"initial cage (yaw 0, centred) squeezes into a basin whose bottom has {region_a.touching[bottom]} pins touching: "
-                 + ("a form-closure grasp" if form_closure else "not a four-contact grasp"))
+    lines.append(
+        f"initial cage (yaw 0, centred) squeezes into a basin whose bottom has {region_a.touching[bottom]} pins "
+        "touching: "
+        + ("a form-closure grasp" if form_closure else "not a four-contact grasp")
+    )
     stdout.write("\n".join(lines + [f"written: {out}/placements.csv, attractive.png, placement_summary.json"]) + "\n")
     return 0

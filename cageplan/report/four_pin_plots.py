@@ -39,8 +39,13 @@ def plot_attractive_region(yaw_deg, offsets, stop, gripper_opening, path: Path, 
     plt = _pyplot()
     figure, axes = plt.subplots(figsize=(5.6, 4.4), dpi=110)
     opening = (1.0 - stop) * gripper_opening * 1000
-    image = axes.imshow(opening, origin="lower", aspect="auto", cmap="magma",
-                        extent=[offsets[0] * 1000, offsets[-1] * 1000, yaw_deg[0], yaw_deg[-1]])
+    image = axes.imshow(
+        opening,
+        origin="lower",
+        aspect="auto",
+        cmap="magma",
+        extent=[offsets[0] * 1000, offsets[-1] * 1000, yaw_deg[0], yaw_deg[-1]],
+    )
     figure.colorbar(image, ax=axes, label="opening a at the squeeze stop [mm]")
     if start is not None:
         axes.plot(start[1] * 1000, start[0], "c*", ms=12, label="initial cage")

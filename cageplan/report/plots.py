@@ -1,4 +1,4 @@
-"""Plots of a batch: per cage, verdict and time to escape against separation; for the batch, an overview of the escape distances."""
+"""Plots of a batch: per cage, verdict and time to escape against separation; an overview of the escape distances."""
 
 from __future__ import annotations
 
@@ -38,7 +38,11 @@ def plot_cage(summary, rows: list[dict], path: Path) -> Path:
         axes.axvline(summary.escape_min, color="tab:red", ls="--", lw=1, label=f"escape_min {summary.escape_min:.4g}")
     if summary.soft_contact_max is not None:
         axes.axvline(
-            summary.soft_contact_max, color="tab:green", ls="-.", lw=1, label=f"soft_contact_max {summary.soft_contact_max:.4g}"
+            summary.soft_contact_max,
+            color="tab:green",
+            ls="-.",
+            lw=1,
+            label=f"soft_contact_max {summary.soft_contact_max:.4g}",
         )
     for name, value in summary.analytic.items():
         if isinstance(value, (int, float)) and value == value:
@@ -68,9 +72,20 @@ def plot_overview(summaries, path: Path) -> Path:
     figure, axes = plt.subplots(figsize=(7.2, 0.9 + 0.28 * len(summaries)), dpi=110)
     labels = {"caged": "caged range (no escape found)", "escape": "escape_min", "bound": "analytic_caged_max"}
     for row, summary in enumerate(summaries):
-        low = summary.contact_separation if summary.contact_separation is not None else min(summary.verdicts, default=None)
+        low = (
+            summary.contact_separation
+            if summary.contact_separation is not None
+            else min(summary.verdicts, default=None)
+        )
         if summary.caged_max is not None and low is not None:
-            axes.plot([low, summary.caged_max], [row, row], color="tab:blue", lw=5, solid_capstyle="butt", label=labels.pop("caged", None))
+            axes.plot(
+                [low, summary.caged_max],
+                [row, row],
+                color="tab:blue",
+                lw=5,
+                solid_capstyle="butt",
+                label=labels.pop("caged", None),
+            )
         if summary.escape_min is not None:
             axes.plot(summary.escape_min, row, "o", color="tab:red", ms=5, label=labels.pop("escape", None))
         bound = summary.analytic.get("analytic_caged_max")

@@ -89,7 +89,9 @@ def write_summary(
     """
     out_dir = Path(out_dir)
     # the certified paths stay in queries.jsonl: a list of states is not a CSV cell
-    write_csv(out_dir / "queries.csv", [_flat({k: v for k, v in row.items() if k != "path"}) for row in rows], QUERY_COLUMNS)
+    write_csv(
+        out_dir / "queries.csv", [_flat({k: v for k, v in row.items() if k != "path"}) for row in rows], QUERY_COLUMNS
+    )
     write_csv(out_dir / "summary.csv", [s.row() for s in summaries])
     (out_dir / "summary.json").write_text(json.dumps(summary_document(summaries, provenance), indent=2) + "\n")
     (out_dir / "summary.md").write_text(markdown(summaries, provenance, plots, overview, lengths))
@@ -108,7 +110,8 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
         f"# Escape distances: {provenance.get('config', '')}",
         "",
         "`escape_min` is the smallest separation with a *certified* escape. `caged_max` is the largest separation "
-        "below it where no escape was found within the budget: evidence, not proof. `—` means the value does not exist.",
+        "below it where no escape was found within the budget: evidence, not proof. `—` means the value does "
+        "not exist.",
         "",
     ]
     # the sufficient bound beside the empirical range, where any cage of the batch has one
@@ -134,10 +137,15 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
             f"## {s.cage}",
             "",
             f"Budget per query: planners {', '.join(s.planners)} (cycled over {s.trials} trials), "
-            + (f"{s.time_limit:g} s each" if s.max_checks is None else f"{s.max_checks} validity checks each (capped at {s.time_limit:g} s)")
+            + (
+                f"{s.time_limit:g} s each"
+                if s.max_checks is None
+                else f"{s.max_checks} validity checks each (capped at {s.time_limit:g} s)"
+            )
             + f"; search `{s.search}`; final resolution {s.resolution:.3g} {s.units}. "
             f"Contact tolerance δ = {s.contact_tolerance:.3g} {s.units}: escapes are certified for the object eroded "
-            f"by δ, so they may pass gaps up to 2δ narrower than the object; planning margin ε = {s.margin:.3g} {s.units}.",
+            f"by δ, so they may pass gaps up to 2δ narrower than the object; planning margin ε = {s.margin:.3g} "
+            f"{s.units}.",
         ]
         if s.analytic:
             lines.append("")
@@ -147,7 +155,8 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
                 lines.append("")
                 lines.append(
                     f"`escape_min` is {bound - s.escape_min:.3g} {s.units} below `analytic_caged_max`: the escape is "
-                    f"certified for the object eroded by δ = {s.contact_tolerance:.3g} {s.units}, which narrows it by 2δ."
+                    f"certified for the object eroded by δ = {s.contact_tolerance:.3g} {s.units}, which narrows "
+                    "it by 2δ."
                 )
         if s.soft_contact_max is not None:
             lines.append("")
