@@ -30,6 +30,8 @@ _LAZY = {
     "verify": "cageplan.api",
     "default_settings": "cageplan.api",
     "BatchResult": "cageplan.api",
+    "write_show": "cageplan.view",
+    "write_report": "cageplan.view",
 }
 
 __all__ = sorted(_LAZY) + ["CageplanError", "ConfigError", "GeometryError", "PlannerError", "PlanningFailure"]

@@ -132,6 +132,9 @@ def _parser() -> argparse.ArgumentParser:
                 "--offsets", type=_positive_int, default=20, help="gripper offsets of the placement grid (paper: 20)"
             )
         command.add_argument("-v", "--verbose", action="count", default=0)
+    from .view import add_cli as add_view_commands
+
+    add_view_commands(sub)
     return parser
 
 
@@ -171,6 +174,10 @@ def main(argv=None) -> int:
             except PlanningFailure as exc:
                 sys.stderr.write(f"error: no plan: {exc}\n")
                 return EXIT_CONFIG
+        if args.command in ("show", "report"):
+            from .view import run_cli as run_view
+
+            return run_view(args, sys.stdout)
         if args.command == "fourpin":
             from .report.four_pin import run_fourpin
 
