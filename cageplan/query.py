@@ -245,6 +245,13 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         )
 
     # -- plan, certify, refine ----------------------------------------------
+    start_clearance = float(world.clearance(start.position, start.quat))
+    if 0.0 < start_clearance < 2.0 * floor:
+        # A start that rests on a body keeps only the clearance its erosion gives there (kappa * delta, as little as
+        # 0.05 delta at a sharp blade): a floor above that would reject every path at its first state. The floor only
+        # bounds the work of conservative advancement; any positive clearance keeps it sound.
+        floor = 0.5 * start_clearance
+        common["clearance_floor"] = floor
     center, effector_radius = scene.effector_sphere()
     goal_radius = effector_radius + L * (1.0 + tolerances.goal_margin)
     rng = np.random.default_rng(settings.seed)
