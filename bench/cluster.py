@@ -1,7 +1,8 @@
 """``verify --scheduler`` on this machine vs ``--workers 2``, and what each cluster query costs on top.
 
-Throughput: queries per wall second of one fixed-work batch (a check budget,
-so every query does the same work on both paths), on two ``dask worker
+Throughput: queries per wall second of ``cageplan verify`` (a subprocess, as
+a user runs it) on one fixed-work batch (a check budget, so every query does
+the same work on both paths), on two ``dask worker
 ... --nthreads 1`` processes under their nannies, started as the README says,
 against the local pool with ``--workers 2``. The local pool starts its fork
 server in every run, as ``verify`` does; the cluster's query servers start
@@ -26,15 +27,16 @@ from __future__ import annotations
 import os
 import pickle
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
 
 from _common import ROOT, report
-from cageplan.cluster import ClusterPool, QueryHelper
+
 from cageplan.config import load_config
-from cageplan.runner import Runner, _Pool, jobs_for
-from test_cluster import DaskProcesses, environment
+from cageplan.runner import jobs_for
 
 # 24 queries that use their whole check budget (no escape): the same work on any path.
 BATCH = """
@@ -49,7 +51,10 @@ cages:
     environment:
       - {name: table, primitive: {type: box, extents: [0.4, 0.4, 0.02]}, pose: {position: [0, 0, -0.01]}}
     effectors:
-      - {name: finger, primitive: {type: cylinder, radius: 0.004, height: 0.15}, pose: {position: [0, 0, 0.075]}, direction: [0, 0, 1]}
+      - name: finger
+        primitive: {type: cylinder, radius: 0.004, height: 0.15}
+        pose: {position: [0, 0, 0.075]}
+        direction: [0, 0, 1]
       - {name: palm, primitive: {type: box, extents: [0.3, 0.3, 0.01]}, pose: {position: [0, 0, 0.155]}}
     separation: {values: [0.009, 0.010, 0.011, 0.012, 0.013, 0.014]}
 """
@@ -68,11 +73,15 @@ def tiny_jobs(count: int) -> list:
     return jobs[:count]
 
 
-def batch_rate(out: Path, **where) -> float:
-    config = load_config(out.parent / "batch.yaml")
+def batch_rate(out: Path, *where: str) -> float:
+    """Queries per second of ``cageplan verify`` on the batch, run as a user runs it."""
+    from cageplan.runner import read_rows
+
+    config = out.parent / "batch.yaml"
+    command = [sys.executable, "-m", "cageplan", "verify", str(config), "--out", str(out), "--no-plots", *where]
     began = time.perf_counter()
-    _, rows = Runner(config, out, **where).run()
-    return len(rows) / (time.perf_counter() - began)
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return len(read_rows(out / "queries.jsonl")) / (time.perf_counter() - began)
 
 
 def overhead(run, jobs) -> float:
@@ -86,7 +95,14 @@ def overhead(run, jobs) -> float:
 
 
 def main() -> None:
-    # query servers started here must import this checkout, not an installed copy
+    # Imported here, not at the top: the local pool's processes re-import this
+    # file as their main module, and would otherwise pay for pytest each time.
+    from test_cluster import DaskProcesses, environment
+
+    from cageplan.cluster import ClusterPool, QueryHelper
+    from cageplan.runner import _Pool
+
+    # processes started here must import this checkout, not an installed copy
     os.environ["PYTHONPATH"] = environment()["PYTHONPATH"]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -111,18 +127,21 @@ def main() -> None:
 
         with _Pool(1) as pool:
             list(pool.map_unordered(jobs[:1]))
-            local = overhead(lambda job: next(iter(pool.map_unordered([job]))), jobs)
+            local_cost = overhead(lambda job: next(iter(pool.map_unordered([job]))), jobs)
 
-        cluster = DaskProcesses(tmp / "dask", workers=2, nthreads=1)
+        # in this process's session: the kernel's autogroup scheduling would
+        # give a worker in a session of its own a share of a busy CPU to itself
+        cluster = DaskProcesses(tmp / "dask", workers=2, nthreads=1, new_sessions=False)
         try:
             cluster.start()
-            cold = batch_rate(tmp / "local-cold", workers=2), batch_rate(tmp / "cluster-cold", scheduler=cluster.address)
+            local, remote = ("--workers", "2"), ("--scheduler", cluster.address)
+            cold = batch_rate(tmp / "local-cold", *local), batch_rate(tmp / "cluster-cold", *remote)
             with ClusterPool(cluster.address) as pool:
                 round_trip = overhead(lambda job: next(iter(pool.map_unordered([job]))), jobs)
             rates = []
             for turn in range(ROUNDS):
-                local_rate = batch_rate(tmp / f"local{turn}", workers=2)
-                rates.append((local_rate, batch_rate(tmp / f"cluster{turn}", scheduler=cluster.address)))
+                local_rate = batch_rate(tmp / f"local{turn}", *local)
+                rates.append((local_rate, batch_rate(tmp / f"cluster{turn}", *remote)))
         finally:
             cluster.close()
     local_rate, cluster_rate = sorted(rates, key=lambda pair: pair[1] / pair[0])[ROUNDS // 2]
@@ -132,13 +151,13 @@ def main() -> None:
             "queries_per_s_local_w2": round(local_rate, 3),
             "queries_per_s_cluster_2x1": round(cluster_rate, 3),
             "queries_ratio": round(cluster_rate / local_rate, 3),
-            "queries_ratios": [round(c / l, 3) for l, c in rates],
+            "queries_ratios": [round(remote_rate / local_rate, 3) for local_rate, remote_rate in rates],
             "queries_ratio_cold": round(cold[1] / cold[0], 3),
             "server_start_s": round(server_start, 3),
             "fork_overhead_s": round(fork, 4),
             "subprocess_overhead_s": round(subprocess_cost, 3),
             "cluster_overhead_s": round(round_trip, 4),
-            "local_overhead_s": round(local, 4),
+            "local_overhead_s": round(local_cost, 4),
         },
     )
 

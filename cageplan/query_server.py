@@ -98,7 +98,7 @@ def _run_child(payload: bytes, result_fd: int) -> None:
 def _write_all(fd: int, data: bytes) -> None:
     view = memoryview(data)
     while view:
-        view = view[os.write(fd, view):]
+        view = view[os.write(fd, view) :]
 
 
 def _exit_status(status: int) -> str:
@@ -112,13 +112,25 @@ def _exit_status(status: int) -> str:
     return f"exit code {os.WEXITSTATUS(status)}"
 
 
-def _serve_one(payload: bytes, requests: int, parent: int) -> bytes | None:
+def _wait_for_request(requests: int, parent: int) -> bool:
+    """Block until a request (or the end of file) can be read; False once the parent is gone."""
+    while True:
+        ready, _, _ = select.select([requests], [], [], PARENT_POLL_S)
+        if ready:
+            return True
+        if os.getppid() != parent:
+            return False
+
+
+def _serve_one(payload: bytes, requests: int, replies: int, parent: int) -> bytes | None:
     """Fork a child for one job and return its reply; None if the parent went away."""
     read_end, write_end = os.pipe()
     pid = os.fork()
     if pid == 0:
+        # the child talks only through its own pipe
         os.close(read_end)
         os.close(requests)
+        os.close(replies)
         _run_child(payload, write_end)
     os.close(write_end)
     chunks = []
@@ -174,10 +186,12 @@ def serve() -> None:
     code = 0
     try:
         while True:
+            if not _wait_for_request(requests, parent):
+                break
             payload = read_frame(requests)
             if payload is None:
                 break
-            reply = _serve_one(payload, requests, parent)
+            reply = _serve_one(payload, requests, replies, parent)
             if reply is None:
                 break
             write_frame(replies, reply)
