@@ -107,12 +107,27 @@ def scissors_plan(tmp_path_factory):
     return out
 
 
+def achieved(plan_dir, robot, links, phase):
+    """Fingertip positions along one phase of a written trajectory, from forward kinematics: (n, 2, 3)."""
+    summary = json.loads((plan_dir / "plan_summary.json").read_text())
+    entry = next(p for p in summary["phases"] if p["phase"] == phase)
+    positions = np.array(json.loads((plan_dir / "trajectory.json").read_text())["positions"])
+    span = positions[entry["first_waypoint"] : entry["first_waypoint"] + entry["waypoints"]]
+    return np.array([[robot.forward(q)[link][:3, 3] for link in links] for q in span])
+
+
 def test_scissors_plan_inserts_then_closes_monotonically_within_the_cage(scissors_plan):
     summary = json.loads((scissors_plan / "plan_summary.json").read_text())
     assert [p["phase"] for p in summary["phases"]] == ["approach", "insertion", "squeeze"]
-    spread = summary["squeeze_separation"]["values"]
+    # what the arm achieves, not what was commanded: the fingertips' spread from forward kinematics
+    robot = load_robot(REPO / "robots" / "arm7_gripper.urdf", base=pose_matrix([-0.45, 0.0, 0.002]))
+    tips = achieved(scissors_plan, robot, ("fingertip_left", "fingertip_right"), "squeeze")
+    spread = np.linalg.norm(tips[:, 0, :2] - tips[:, 1, :2], axis=1)
     assert np.all(np.diff(spread) < 0)
-    assert summary["tip_height"]["value"] <= summary["cage"]["caged_max"]
+    assert spread[-1] < spread[0] - 0.005  # it closed by more than 5 mm
+    # the fingertips stay at the caged height through the squeeze (the table top is at z = 0)
+    heights = tips[:, :, 2].max(axis=1)
+    assert np.all(heights <= summary["cage"]["caged_max"] + 1e-6)
     header = (scissors_plan / "trajectory.csv").read_text().splitlines()[0].split(",")
     assert header[:2] == ["time_s", "joint1"] and len(header) == 10
     times = np.array(json.loads((scissors_plan / "trajectory.json").read_text())["time_s"])
@@ -134,12 +149,22 @@ def test_scissors_squeeze_stops_at_first_contact(scissors_plan, arm7):
 
 def test_whole_arm_squeeze_follows_the_pair_down_to_contact(tmp_path):
     assert main(["plan", str(REPO / "examples" / "plan_whole_arm.yaml"), "--out", str(tmp_path)]) == 0
+    robot = load_robot(REPO / "robots" / "planar_two_arm.urdf")
     for name in ("box-vv-cups", "tetrahedron-vf-cup-plate"):
         summary = json.loads((tmp_path / name / "plan_summary.json").read_text())
-        values = summary["squeeze_separation"]["values"]
-        assert np.all(np.diff(values) < 0) and summary["squeeze_separation"]["all_within_cage"]
-        assert values[0] == pytest.approx(summary["cage"]["s_pre"]) and values[0] <= summary["cage"]["caged_max"]
-        assert values[-1] == pytest.approx(summary["phases"][-1]["contact"]["separation"])
+        # achieved, from forward kinematics: both effector mounts move along the pair's normal, so the change of the
+        # vector between them has the length by which the contact separation closed
+        mounts = achieved(tmp_path / name, robot, ("right_effector", "left_effector"), "squeeze")
+        between = mounts[:, 0] - mounts[:, 1]
+        closing = np.linalg.norm(between - between[0], axis=1)
+        # never opens (the waypoints alternate between the arms, so every other step holds)
+        assert np.all(np.diff(closing) >= -1e-12) and np.all(np.diff(closing)[::2] > 0)
+        closed = summary["cage"]["s_pre"] - summary["phases"][-1]["contact"]["separation"]
+        if name == "box-vv-cups":  # cups on two vertices: the mounts do not turn, so they close exactly as the pair
+            assert closing[-1] == pytest.approx(closed, abs=1e-4)
+        else:  # the plate's mount turns with the face it follows: it closes by a little less than the pair's contacts
+            assert 0.9 * closed < closing[-1] <= closed
+        assert summary["cage"]["s_pre"] <= summary["cage"]["caged_max"]
 
 
 def test_no_ik_exits_with_code_2_and_the_reason(tmp_path, capsys):
@@ -180,11 +205,15 @@ def test_a_urdf_from_outside_the_project_loads_and_plans():
 def test_four_pin_plan_closes_the_binary_gripper_within_the_cage(tmp_path):
     assert main(["plan", str(REPO / "examples" / "plan_four_pin.yaml"), "--out", str(tmp_path)]) == 0
     summary = json.loads((tmp_path / "plan_summary.json").read_text())
-    openings = summary["squeeze_separation"]["values"]
-    assert openings[0] == pytest.approx(summary["cage"]["s_pre"]) and summary["squeeze_separation"]["all_within_cage"]
-    assert np.all(np.diff(openings) < 0)
+    # achieved, from forward kinematics: the opening a is the distance between pins 1 and 3
+    robot = load_robot(REPO / "robots" / "industrial6_fourpin.urdf", base=pose_matrix([-0.35, 0.0, 0.002]))
+    opening = lambda pins: np.linalg.norm(pins[:, 0, :2] - pins[:, 1, :2], axis=1)  # noqa: E731
+    pre_shape = opening(achieved(tmp_path, robot, ("pin1", "pin3"), "approach"))[-1]
+    openings = opening(achieved(tmp_path, robot, ("pin1", "pin3"), "squeeze"))
+    assert pre_shape == pytest.approx(summary["cage"]["s_pre"], abs=1e-6) and pre_shape <= summary["cage"]["caged_max"]
+    assert np.all(np.diff(np.concatenate([[pre_shape], openings])) < 0)
     contact = summary["phases"][-1]["contact"]
-    assert contact["opening"] == pytest.approx(openings[-1]) and set(contact["links"]) <= {
+    assert contact["opening"] == pytest.approx(openings[-1], abs=1e-6) and set(contact["links"]) <= {
         "pin1",
         "pin2",
         "pin3",
