@@ -379,7 +379,10 @@ def list_holes(args) -> int:
         image = load_image(args.image)
     except GeometryError as exc:
         raise ConfigError([str(exc)], source="command line") from None
-    holes = holes_from_image(image, TopViewCamera(args.pixels_per_metre, np.asarray(args.origin)), args.min_area)
+    try:
+        holes = holes_from_image(image, TopViewCamera(args.pixels_per_metre, np.asarray(args.origin)), args.min_area)
+    except GeometryError as exc:
+        raise ConfigError([f"{args.image}: {exc}"], source="command line") from None
     pair = handle_pair(holes)
     lines = [
         f"{args.image.name}: {len(holes)} through-holes; handle pair {list(pair)}",

@@ -14,6 +14,7 @@ two representations can be checked against each other.
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,6 +22,22 @@ import numpy as np
 
 from .errors import GeometryError
 from .geometry.silhouette import Hole, through_holes
+
+log = logging.getLogger(__name__)
+
+#: Outlines that enclose fewer pixels than this (measured through the
+#: boundary pixels' centres: a one-pixel hole encloses 2) are specks of
+#: sensor noise or dust, too small for any finger; a noisy picture has
+#: thousands of them.
+SPECK_PIXELS = 4.0
+
+#: More candidate objects or holes than these (outlines of at least
+#: SPECK_PIXELS) and the picture is not a top view of one object on a plain
+#: background (noise, texture, a busy scene). It is refused before the
+#: polygon work, whose cost grows with objects times holes times outline
+#: length (a 400 x 300 noise image took over ten minutes).
+MAX_OBJECTS = 100
+MAX_HOLES = 200
 
 
 @dataclass(frozen=True)
@@ -42,13 +59,19 @@ class TopViewCamera:
         """(n, 2) pixel (column, row) coordinates -> (n, 2) table metres."""
         pixels = np.asarray(pixels, dtype=np.float64)
         return np.column_stack(
-            [self.origin[0] + pixels[:, 0] / self.pixels_per_metre, self.origin[1] - pixels[:, 1] / self.pixels_per_metre]
+            [
+                self.origin[0] + pixels[:, 0] / self.pixels_per_metre,
+                self.origin[1] - pixels[:, 1] / self.pixels_per_metre,
+            ]
         )
 
     def to_pixels(self, points) -> np.ndarray:
         points = np.asarray(points, dtype=np.float64)
         return np.column_stack(
-            [(points[:, 0] - self.origin[0]) * self.pixels_per_metre, (self.origin[1] - points[:, 1]) * self.pixels_per_metre]
+            [
+                (points[:, 0] - self.origin[0]) * self.pixels_per_metre,
+                (self.origin[1] - points[:, 1]) * self.pixels_per_metre,
+            ]
         )
 
 
@@ -94,7 +117,9 @@ def load_image(path) -> np.ndarray:
     return image
 
 
-def silhouette_from_image(image: np.ndarray, camera: TopViewCamera, object_is_dark: bool | None = None):
+def silhouette_from_image(
+    image: np.ndarray, camera: TopViewCamera, object_is_dark: bool | None = None, min_hole_area: float = 0.0
+):
     """The object's top-view silhouette (shapely, metres) from a picture.
 
     Parameters
@@ -103,6 +128,21 @@ def silhouette_from_image(image: np.ndarray, camera: TopViewCamera, object_is_da
     camera : TopViewCamera
     object_is_dark : bool, optional
         Polarity; by default the minority class after Otsu's threshold is the object.
+    min_hole_area : float
+        Holes whose outline encloses less than this (m^2) are left filled:
+        they could not become holes of at least this area.
+
+    Returns
+    -------
+    silhouette : shapely.Polygon or shapely.MultiPolygon
+
+    Raises
+    ------
+    GeometryError
+        If no object is found, or the picture has more than
+        :data:`MAX_OBJECTS` objects or :data:`MAX_HOLES` holes with outlines
+        of at least :data:`SPECK_PIXELS` (and of ``min_hole_area``).
+        Objects and holes smaller than :data:`SPECK_PIXELS` are ignored.
     """
     import cv2
     import shapely
@@ -116,25 +156,69 @@ def silhouette_from_image(image: np.ndarray, camera: TopViewCamera, object_is_da
     contours, hierarchy = cv2.findContours(mask, cv2.RETR_CCOMP, cv2.CHAIN_APPROX_NONE)
     if not contours:
         raise GeometryError("no object found in the image")
+    # Count before any polygon work: cv2's areas are cheap, shapely's
+    # differences on thousands of holes are not.
+    parent = hierarchy[0][:, 3]
+    enclosed = np.array([cv2.contourArea(c) if len(c) >= 3 else 0.0 for c in contours])
+    # a hole shrinks by half a pixel below, so an outline under the floor cannot give a hole above it
+    hole_floor = max(SPECK_PIXELS, min_hole_area * camera.pixels_per_metre**2)
+    objects = (parent == -1) & (enclosed >= SPECK_PIXELS)
+    holes = (parent != -1) & (enclosed >= hole_floor)
+    holes[holes] = objects[parent[holes]]
+    log.debug(
+        "image: %d outlines, %d objects and %d holes above the floors (%g, %g px)",
+        len(contours),
+        objects.sum(),
+        holes.sum(),
+        SPECK_PIXELS,
+        hole_floor,
+    )
+    if not objects.any():
+        raise GeometryError("no object found in the image")
+    question = "is it a top view of one object on a plain background?"
+    if objects.sum() > MAX_OBJECTS:
+        raise GeometryError(
+            f"image has {objects.sum()} candidate objects of at least {SPECK_PIXELS:g} pixels "
+            f"(limit {MAX_OBJECTS}): {question}"
+        )
+    if holes.sum() > MAX_HOLES:
+        raise GeometryError(
+            f"image has {holes.sum()} candidate holes of at least {hole_floor:g} pixels (limit {MAX_HOLES}): {question}"
+        )
     # Contours run through the centres of the object's boundary pixels: the
     # true edge is half a pixel further out (outer contours) or further into
     # the hole (hole contours).
     half = 0.5 / camera.pixels_per_metre
     polygons = []
-    for index, contour in enumerate(contours):
-        if hierarchy[0][index][3] != -1 or len(contour) < 3:
-            continue  # holes are collected with their parent
-        outer = shapely.Polygon(camera.to_table(contour[:, 0, :] + 0.5)).buffer(half, join_style="mitre")
+    for index in np.flatnonzero(objects):
+        outer = shapely.Polygon(camera.to_table(contours[index][:, 0, :] + 0.5)).buffer(half, join_style="mitre")
+        inner = []
         child = hierarchy[0][index][2]
         while child != -1:
-            if len(contours[child]) >= 3:
-                hole = shapely.Polygon(camera.to_table(contours[child][:, 0, :] + 0.5)).buffer(-half, join_style="mitre")
-                outer = outer.difference(hole)
+            if holes[child]:
+                ring = camera.to_table(contours[child][:, 0, :] + 0.5)
+                inner.append(shapely.Polygon(ring).buffer(-half, join_style="mitre"))
             child = hierarchy[0][child][0]
+        if inner:  # one difference: one per hole costs holes x outline length
+            outer = outer.difference(shapely.union_all(inner))
         polygons.append(outer)
     return shapely.make_valid(shapely.union_all(polygons))
 
 
 def holes_from_image(image: np.ndarray, camera: TopViewCamera, min_area: float = 0.0) -> list[Hole]:
-    """Through-holes (largest first) of the object in a top-view picture, in table metres."""
-    return through_holes(silhouette_from_image(image, camera), min_area=min_area)
+    """Through-holes (largest first) of the object in a top-view picture, in table metres.
+
+    Parameters
+    ----------
+    image : (h, w) or (h, w, 3) uint8
+    camera : TopViewCamera
+    min_area : float
+        Smallest hole area reported (m^2).
+
+    Raises
+    ------
+    GeometryError
+        From :func:`silhouette_from_image`: no object, or too many
+        candidate objects or holes (a noise image, a busy scene).
+    """
+    return through_holes(silhouette_from_image(image, camera, min_hole_area=min_area), min_area=min_area)

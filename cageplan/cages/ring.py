@@ -114,14 +114,19 @@ def build(problems, path, raw, obj, object_pose, environment):
     body = centred_object(obj.name, obj.shape, object_pose)
     mesh = obj.shape.to_trimesh().copy()
     mesh.apply_transform(object_pose)
+    radius = finger.shape.param("radius")
     if camera_spec is None:
         silhouette = top_view(mesh.vertices, mesh.faces)
     else:  # the holes (and so the finger placement) come from the picture
+        from ..errors import GeometryError
         from ..vision import silhouette_from_image
 
         image, camera = camera_spec
-        silhouette = silhouette_from_image(image, camera)
-    radius = finger.shape.param("radius")
+        try:
+            silhouette = silhouette_from_image(image, camera, min_hole_area=np.pi * radius * radius)
+        except GeometryError as exc:  # a busy picture: say which file, never a traceback
+            problems.add(f"{path}.top_view_image.file", str(exc))
+            return None
     holes = through_holes(silhouette, min_area=np.pi * radius * radius)
     usable = [i for i, h in enumerate(holes) if h.inscribed_radius > radius]
     if holes_raw == "auto":

@@ -95,8 +95,9 @@ def through_holes(silhouette, min_area: float = 0.0) -> list[Hole]:
             circle = shapely.maximum_inscribed_circle(hole)
             center = np.asarray(circle.coords[0])
             radius = float(np.linalg.norm(np.asarray(circle.coords[1]) - center))
-            sampled = np.asarray(
-                [interior.interpolate(t, normalized=True).coords[0] for t in np.linspace(0, 1, 128, endpoint=False)]
+            # one vectorised call (the same points as 128 interpolate calls, without their Python overhead)
+            sampled = shapely.get_coordinates(
+                shapely.line_interpolate_point(interior, np.linspace(0, 1, 128, endpoint=False), normalized=True)
             )
             holes.append(
                 Hole(
