@@ -215,6 +215,42 @@ def to_state(si, values, length_scale: float):
     return state
 
 
+def solve(si, pdef, planner: str, time_limit: float, counter: list, max_checks: int | None):
+    """Run ``planner`` on a problem definition until an exact solution, the time limit or the check budget.
+
+    Shared by the SE(3) and the planar planners, so both stop the same way.
+
+    Returns
+    -------
+    algorithm : ompl planner
+        Call ``clear()`` on it once the solution path has been read.
+    status : ompl PlannerStatus
+        Only to tell an invalid start; success is ``pdef.hasExactSolution()``.
+    elapsed : float
+        Seconds in ``solve``.
+    """
+    from ompl import base as ob
+
+    if PLANNERS[planner].optimizing:
+        objective = ob.PathLengthOptimizationObjective(si)
+        objective.setCostThreshold(ob.Cost(1e300))  # stop at the first solution
+        pdef.setOptimizationObjective(objective)
+    algorithm = make_planner(planner, si)
+    algorithm.setProblemDefinition(pdef)
+    algorithm.setup()
+    condition = ob.plannerOrTerminationCondition(
+        ob.timedPlannerTerminationCondition(float(time_limit)), ob.exactSolnPlannerTerminationCondition(pdef)
+    )
+    if max_checks is not None:
+        limit = int(max_checks)
+        condition = ob.plannerOrTerminationCondition(
+            condition, ob.PlannerTerminationCondition(lambda: counter[0] >= limit)
+        )
+    began = time.perf_counter()
+    status = algorithm.solve(condition)
+    return algorithm, status, time.perf_counter() - began
+
+
 def plan_escape(
     problem: EscapeProblem, planner: str, time_limit: float, rng: np.random.Generator, max_checks: int | None = None
 ) -> PlanOutcome:
@@ -251,26 +287,7 @@ def plan_escape(
     pdef.addStartState(start)
     goal = _FarRegion(si, problem, rng)
     pdef.setGoal(goal)
-    info = PLANNERS[planner]
-    if info.optimizing:
-        objective = ob.PathLengthOptimizationObjective(si)
-        objective.setCostThreshold(ob.Cost(1e300))  # stop at the first solution
-        pdef.setOptimizationObjective(objective)
-
-    algorithm = make_planner(planner, si)
-    algorithm.setProblemDefinition(pdef)
-    algorithm.setup()
-    condition = ob.plannerOrTerminationCondition(
-        ob.timedPlannerTerminationCondition(float(time_limit)), ob.exactSolnPlannerTerminationCondition(pdef)
-    )
-    if max_checks is not None:
-        limit = int(max_checks)
-        condition = ob.plannerOrTerminationCondition(
-            condition, ob.PlannerTerminationCondition(lambda: counter[0] >= limit)
-        )
-    began = time.perf_counter()
-    status = algorithm.solve(condition)
-    elapsed = time.perf_counter() - began
+    algorithm, status, elapsed = solve(si, pdef, planner, time_limit, counter, max_checks)
     counter[0] = (
         min(counter[0], int(max_checks)) if max_checks is not None else counter[0]
     )  # refused calls are no checks

@@ -303,6 +303,34 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             )
         checks += probe.checks
     probe_checks = checks  # the planners' budget counts their own checks only
+
+    def certified_escape(outcome, finder: Finder, words: str) -> EscapeResult | None:
+        """The escape result if ``outcome``'s exact path passes certification (else count a caught tunnel)."""
+        nonlocal certify_time, tunnels
+        certify_began = time.perf_counter()
+        certificate = certify_path(outcome.path, world.clearance, L, floor, tolerances.max_certify_steps)
+        certify_time += time.perf_counter() - certify_began
+        if not certificate.certified:
+            tunnels += 1
+            log.info("path rejected by certification (%s)", certificate.reason)
+            return None
+        return EscapeResult(
+            Verdict.ESCAPED,
+            time.perf_counter() - began,
+            checks,
+            found_by=finder,
+            plan_time_s=plan_time,
+            probe_time_s=probe_time,
+            certify_time_s=certify_time,
+            attempts=attempts,
+            tunnels_caught=tunnels,
+            path=outcome.path,
+            min_clearance=certificate.min_clearance,
+            message=f"{words} {certificate.steps} clearance steps",
+            slab=slab,
+            **common,
+        )
+
     # -- a thin slab of free space (flat object under a palm or lid): plan in the plane first ------------
     slab = measure_slab(world.is_free, start_state, L, resolution)
     checks += slab.checks
@@ -315,27 +343,10 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         checks += outcome.checks
         plan_time += outcome.time_s
         if outcome.status is PlanStatus.EXACT:
-            certify_began = time.perf_counter()
-            certificate = certify_path(outcome.path, world.clearance, L, floor, tolerances.max_certify_steps)
-            certify_time += time.perf_counter() - certify_began
-            if certificate.certified:
-                return EscapeResult(
-                    Verdict.ESCAPED,
-                    time.perf_counter() - began,
-                    checks,
-                    found_by=Finder.SLAB,
-                    plan_time_s=plan_time,
-                    probe_time_s=probe_time,
-                    certify_time_s=certify_time,
-                    attempts=attempts,
-                    path=outcome.path,
-                    min_clearance=certificate.min_clearance,
-                    message=f"planar escape in a slab ({_slab_text(slab, L)}); certified in SE(3) in "
-                    f"{certificate.steps} clearance steps",
-                    slab=slab,
-                    **common,
-                )
-            tunnels += 1
+            words = f"planar escape in a slab ({_slab_text(slab, L)}); certified in SE(3) in"
+            result = certified_escape(outcome, Finder.SLAB, words)
+            if result is not None:
+                return result
     planar_attempts = attempts
     while attempts - planar_attempts <= MAX_REFINEMENTS:
         remaining = settings.time_limit - plan_time
@@ -356,30 +367,12 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         plan_time += outcome.time_s
         if outcome.status is not PlanStatus.EXACT:
             break
-        certify_began = time.perf_counter()
-        certificate = certify_path(outcome.path, world.clearance, L, floor, tolerances.max_certify_steps)
-        certify_time += time.perf_counter() - certify_began
-        if certificate.certified:
-            common["resolution"] = resolution
-            return EscapeResult(
-                Verdict.ESCAPED,
-                time.perf_counter() - began,
-                checks,
-                found_by=Finder.PLANNER,
-                plan_time_s=plan_time,
-                probe_time_s=probe_time,
-                certify_time_s=certify_time,
-                attempts=attempts,
-                tunnels_caught=tunnels,
-                path=outcome.path,
-                min_clearance=certificate.min_clearance,
-                message=f"certified in {certificate.steps} clearance steps",
-                slab=slab,
-                **common,
-            )
-        tunnels += 1
-        log.info("path rejected by certification (%s); refining resolution %.3g", certificate.reason, resolution)
+        common["resolution"] = resolution
+        result = certified_escape(outcome, Finder.PLANNER, "certified in")
+        if result is not None:
+            return result
         resolution /= REFINE_FACTOR
+        log.info("refining the resolution to %.3g", resolution)
         common["resolution"] = resolution
     verdict = Verdict.UNCERTIFIED if tunnels else Verdict.NO_ESCAPE_FOUND
     limit = f"{settings.time_limit:g} s" + ("" if settings.max_checks is None else f" or {settings.max_checks} checks")

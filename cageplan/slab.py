@@ -28,8 +28,7 @@ from typing import Callable
 import numpy as np
 
 from .geometry.transforms import axis_angle_matrix, matrix_to_quat, quat_to_matrix
-from .planners import make_planner
-from .planning import GOAL_BATCH, MAX_GOAL_SAMPLES, EscapeProblem, PlanOutcome, PlanStatus
+from .planning import GOAL_BATCH, MAX_GOAL_SAMPLES, EscapeProblem, PlanOutcome, PlanStatus, solve
 
 log = logging.getLogger(__name__)
 
@@ -203,15 +202,7 @@ def plan_planar_escape(
     pdef.addStartState(begin)
     goal = _planar_goal(si, problem.center[:2] / L, ring / L, rng)
     pdef.setGoal(goal)
-    algorithm = make_planner(planner, si)
-    algorithm.setProblemDefinition(pdef)
-    algorithm.setup()
-    condition = ob.plannerOrTerminationCondition(
-        ob.timedPlannerTerminationCondition(float(time_limit)), ob.exactSolnPlannerTerminationCondition(pdef)
-    )
-    began = time.perf_counter()
-    algorithm.solve(condition)
-    elapsed = time.perf_counter() - began
+    algorithm, _, elapsed = solve(si, pdef, planner, time_limit, counter, max_checks)
     checks = min(counter[0], limit) if max_checks is not None else counter[0]
     if pdef.hasExactSolution():  # never the planner status: an approximate solution is truthy
         solution = pdef.getSolutionPath()
