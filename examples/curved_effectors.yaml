@@ -110,11 +110,14 @@ cages:
     separation: {above_contact: [0, 0.07], step: 0.01}
     search: bisect
     tolerance: 0.001
+  # The escape just above contact is a narrow passage: KPIECE1 needs 46k-78k checks for it (7 of 8 seeds at
+  # contact + 0.55 mm, measured), so these two cages get 80k where the others get 20k.
   - name: cone_like-vf-1cm
     type: vertex-face
     object: cone_like
     effectors: [*ring, *plate]
     separation: {above_contact: [0, 0.07], step: 0.01}
+    planner: {checks: 80000}
   - name: cone_like-vf-1mm
     type: vertex-face
     object: cone_like
@@ -122,6 +125,7 @@ cages:
     separation: {above_contact: [0, 0.07], step: 0.01}
     search: bisect
     tolerance: 0.001
+    planner: {checks: 80000}
   - name: cone_like-ee-1cm
     type: edge-edge
     object: cone_like

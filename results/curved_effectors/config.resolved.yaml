@@ -209,6 +209,8 @@ raw:
       - 0
       - 0.07
       step: 0.01
+    planner:
+      checks: 80000
   - name: cone_like-vf-1mm
     type: vertex-face
     object: cone_like
@@ -222,6 +224,8 @@ raw:
       step: 0.01
     search: bisect
     tolerance: 0.001
+    planner:
+      checks: 80000
   - name: cone_like-ee-1cm
     type: edge-edge
     object: cone_like
@@ -517,7 +521,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 873a67d97a78388c
+  config_hash: 1b54979db152589b
 - name: tetrahedron-vv-1mm
   type: vertex-vertex
   object: tetrahedron
@@ -548,7 +552,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4163d987e925a5eb
+  config_hash: 155d900fd387f4d8
 - name: tetrahedron-vf-1cm
   type: vertex-face
   object: tetrahedron
@@ -579,7 +583,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: cab31aefa3b227ea
+  config_hash: b129866881bfbe40
 - name: tetrahedron-vf-1mm
   type: vertex-face
   object: tetrahedron
@@ -610,7 +614,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: aa5bd3c6c8e9380c
+  config_hash: b085ccf700cf60e1
 - name: tetrahedron-ee-1cm
   type: edge-edge
   object: tetrahedron
@@ -641,7 +645,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 751b2a4c3de0da26
+  config_hash: 0b21c89ab38c4955
 - name: tetrahedron-ee-1mm
   type: edge-edge
   object: tetrahedron
@@ -672,7 +676,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: dc485875b6821019
+  config_hash: 6f70f0dcb97c3590
 - name: box-vv-1cm
   type: vertex-vertex
   object: box
@@ -703,7 +707,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b97042912f0296d7
+  config_hash: 592091abd323845e
 - name: box-vv-1mm
   type: vertex-vertex
   object: box
@@ -734,7 +738,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a0379097c4678a20
+  config_hash: 5ea5b5b268ab9e07
 - name: cone-vv-1cm
   type: vertex-vertex
   object: cone
@@ -765,7 +769,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 48f77b5260c77ac3
+  config_hash: 65c6d4f2e1152a64
 - name: cone-vv-1mm
   type: vertex-vertex
   object: cone
@@ -796,7 +800,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: fe232220b1aa850f
+  config_hash: 9c46896dd330ebcb
 - name: cone-vf-1cm
   type: vertex-face
   object: cone
@@ -827,7 +831,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f0543b1c8d15391f
+  config_hash: 1257e91c0d52ebe7
 - name: cone-vf-1mm
   type: vertex-face
   object: cone
@@ -858,7 +862,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 742a6f6fcf7c7336
+  config_hash: b3d28a9b1e031e4e
 - name: cone_like-vv-1cm
   type: vertex-vertex
   object: cone_like
@@ -889,7 +893,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 255bd84c17a29a21
+  config_hash: a52a9f4ef84d3f51
 - name: cone_like-vv-1mm
   type: vertex-vertex
   object: cone_like
@@ -920,7 +924,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4d0e1a99af833ee8
+  config_hash: 22a4cf20b4eac1aa
 - name: cone_like-vf-1cm
   type: vertex-face
   object: cone_like
@@ -942,7 +946,7 @@ cages:
     - KPIECE1
     - RRTConnect
     time_limit: 10.0
-    checks: 20000
+    checks: 80000
     trials: 3
     seed: 1
     resolution: null
@@ -951,7 +955,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 826a9d09d5dee6b6
+  config_hash: 17a8abfced24e6cc
 - name: cone_like-vf-1mm
   type: vertex-face
   object: cone_like
@@ -973,7 +977,7 @@ cages:
     - KPIECE1
     - RRTConnect
     time_limit: 10.0
-    checks: 20000
+    checks: 80000
     trials: 3
     seed: 1
     resolution: null
@@ -982,7 +986,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 509f3ccbc345e56f
+  config_hash: 220013add60ee014
 - name: cone_like-ee-1cm
   type: edge-edge
   object: cone_like
@@ -1013,7 +1017,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 57e345049078076f
+  config_hash: c8df3bba3be9cf4f
 - name: cone_like-ee-1mm
   type: edge-edge
   object: cone_like
@@ -1044,7 +1048,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 27974dcbc7addce1
+  config_hash: fdd952fc588b1b7e
 - name: spindle-vv-1cm
   type: vertex-vertex
   object: spindle
@@ -1075,7 +1079,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 294342840e232445
+  config_hash: f0fda815aed76bac
 - name: spindle-vv-1mm
   type: vertex-vertex
   object: spindle
@@ -1106,7 +1110,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: aa639f2301112298
+  config_hash: d52b6b4cfc08afe1
 - name: rock-vv-1cm
   type: vertex-vertex
   object: rock
@@ -1137,7 +1141,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2aa3c6fc77abf630
+  config_hash: 143c41316f49dd51
 - name: rock-vv-1mm
   type: vertex-vertex
   object: rock
@@ -1168,7 +1172,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0eada6de77363875
+  config_hash: ec4c001f77f049f3
 - name: rock-vf-1cm
   type: vertex-face
   object: rock
@@ -1199,7 +1203,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 80440315bf4c467f
+  config_hash: 726b4db10dd292b9
 - name: rock-vf-1mm
   type: vertex-face
   object: rock
@@ -1230,7 +1234,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d220af6cfad9ea9c
+  config_hash: a81b6dcb1a085e15
 - name: rock-ee-1cm
   type: edge-edge
   object: rock
@@ -1261,7 +1265,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b8f7d8b87db7ecc9
+  config_hash: 6d9a15c4aac580f6
 - name: rock-ee-1mm
   type: edge-edge
   object: rock
@@ -1292,7 +1296,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 45839a46762aa381
+  config_hash: fbd9a58836748940
 - name: pyramid-vv-1cm
   type: vertex-vertex
   object: pyramid
@@ -1323,7 +1327,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 739280a696fe08e4
+  config_hash: bdafdd072dd7d598
 - name: pyramid-vv-1mm
   type: vertex-vertex
   object: pyramid
@@ -1354,7 +1358,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 7cb950c636d98998
+  config_hash: d467363648e694cd
 - name: pyramid-vf-1cm
   type: vertex-face
   object: pyramid
@@ -1385,7 +1389,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 731d0cf439eeb44f
+  config_hash: a91503cb6720a762
 - name: pyramid-vf-1mm
   type: vertex-face
   object: pyramid
@@ -1416,7 +1420,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3b2923cd3ffc6510
+  config_hash: 5b0c9e8e2cca7d5f
 - name: spindle-vv-cups-1cm
   type: vertex-vertex
   object: spindle
@@ -1447,7 +1451,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4ebf96cd08cdc17f
+  config_hash: 29d9d28fa13c805e
 - name: cone-vf-cup-1cm
   type: vertex-face
   object: cone
@@ -1478,7 +1482,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 875b503db97b0793
+  config_hash: e997c47b93f061c6
 - name: spindle-vv-cups-1mm
   type: vertex-vertex
   object: spindle
@@ -1509,7 +1513,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2329cef29cd7878d
+  config_hash: 790c4f06c9d9be18
 - name: cone-vf-cup-1mm
   type: vertex-face
   object: cone
@@ -1540,7 +1544,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 23cfef9708a71c2e
+  config_hash: 1ada4ba0ffe276d2
 - name: pyramid-vf-cup-1cm
   type: vertex-face
   object: pyramid
@@ -1571,7 +1575,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: bb363357db855fcf
+  config_hash: 5a788749b925a682
 - name: pyramid-vf-cup-1mm
   type: vertex-face
   object: pyramid
@@ -1602,7 +1606,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: fd68ea5ae5bbc1f7
+  config_hash: 215284b37ae5319e
 - name: tetrahedron-ee-long-1cm
   type: edge-edge
   object: tetrahedron
@@ -1633,7 +1637,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c961b55aeea05949
+  config_hash: f5f6122bf98c9208
 - name: tetrahedron-ee-long-1mm
   type: edge-edge
   object: tetrahedron
@@ -1664,4 +1668,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1b10ef04aa586900
+  config_hash: 3768b56ad3585d09

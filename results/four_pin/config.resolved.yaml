@@ -208,7 +208,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: bd90145e35ed38d7
+  config_hash: 99a0e082ab1048b3
 - name: hex_nut-roll20
   type: four-pin
   object: hex_nut
@@ -237,7 +237,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 862d58f97f72e796
+  config_hash: 1e3563acea97d3d3
 - name: block-roll0
   type: four-pin
   object: block
@@ -266,7 +266,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4b464bd6f41fbc6f
+  config_hash: 8d9da85fbc135492
 - name: block-roll20
   type: four-pin
   object: block
@@ -295,7 +295,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: bdc437bc26c81b3b
+  config_hash: 76834b01fe9614d6
 - name: gear-roll0
   type: four-pin
   object: gear
@@ -324,7 +324,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6b1a0b9bbf2189cf
+  config_hash: 32159e033679f1b4
 - name: gear-roll20
   type: four-pin
   object: gear
@@ -353,7 +353,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b57a01cd7b22030c
+  config_hash: 6d9b3f6b8a7dbd19
 - name: bracket-roll0
   type: four-pin
   object: bracket
@@ -382,7 +382,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: cffc7b04d11400ca
+  config_hash: 5cce34a2e202b036
 - name: bracket-roll20
   type: four-pin
   object: bracket
@@ -411,7 +411,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6444bfe527adef5f
+  config_hash: 1ba3ad031bc6e701
 - name: piston-roll0
   type: four-pin
   object: piston
@@ -440,4 +440,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: fa2fc5de602793d6
+  config_hash: e266289060a53ca9

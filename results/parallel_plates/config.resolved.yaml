@@ -82,4 +82,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 061abbf5973c71a1
+  config_hash: b1abed3c950b345b

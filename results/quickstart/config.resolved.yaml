@@ -143,4 +143,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d7ba881d999951a5
+  config_hash: 364dbe42eb089553

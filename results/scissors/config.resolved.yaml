@@ -13,7 +13,7 @@ raw:
     scissors_closed:
       mesh: ../objects/scissors_closed.stl
     ycb_scissors:
-      mesh: ../../shared/objects/ycb_scissors/scissors.stl
+      mesh: ../objects/ycb_scissors/scissors.stl
   cages:
   - name: parametric-open-2-fingers
     type: ring
@@ -91,7 +91,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3269ef56d9f5ff41
+  config_hash: 7079694bdf491759
 - name: parametric-closed-2-fingers
   type: ring
   object: scissors_closed
@@ -123,7 +123,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2eacc101b2fb10a2
+  config_hash: 2f59a0265082b315
 - name: ycb-scan-1-finger
   type: ring
   object: ycb_scissors
@@ -157,7 +157,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4b787d1af4c5bcac
+  config_hash: b57b7f0903bc8cc9
 - name: ycb-scan-2-fingers
   type: ring
   object: ycb_scissors
@@ -191,7 +191,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2bc33cd63dffe43a
+  config_hash: 7bab381891ee7e99
 - name: parametric-open-closing
   type: ring
   object: scissors_open
@@ -219,4 +219,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 48bab9a16648c5f0
+  config_hash: a9259eb5a989a6f6

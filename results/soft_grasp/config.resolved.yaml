@@ -158,4 +158,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f4cd85150a4477ca
+  config_hash: 77350bff707cb7c3

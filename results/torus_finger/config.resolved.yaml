@@ -162,7 +162,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0cfb2a795e022202
+  config_hash: 5389b3b66360705e
 - name: ring-under-fingertip-bisect
   type: custom
   object: ring
@@ -193,4 +193,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5fe21f200d4c8f63
+  config_hash: 1e623845e6ea2d95

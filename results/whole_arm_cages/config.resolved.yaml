@@ -94,7 +94,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6b60a9b93328360c
+  config_hash: 555781b8dd951cbb
 - name: tetrahedron-vf-cup-plate
   type: vertex-face
   object: tetrahedron
@@ -128,4 +128,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1caa51be5fd2b649
+  config_hash: b7ebbcf1fd87039d
