@@ -45,7 +45,7 @@ class MeshReport:
 
 #: A mesh whose thickness (extent along its thinnest principal axis) is at
 #: most this fraction of its largest extent is flat. Real thin parts (sheet
-#: metal, paper) stay above 1e-4; float32 rounding of a tilted plane in an
+#: metal, paper) stay above 1e-4; single-precision rounding of a tilted plane in an
 #: STL file stays below 1e-6.
 FLAT_FRACTION = 1e-6
 
