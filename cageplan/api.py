@@ -25,6 +25,7 @@ from pathlib import Path
 from .config import load_config
 from .errors import ConfigError
 from .limits import DEFAULT_LIMITS
+from .progress import NORMAL, QUIET, status_lines
 from .query import EscapeResult, QuerySettings, run_query
 
 log = logging.getLogger(__name__)
@@ -42,11 +43,14 @@ class BatchResult:
         Every query's row, as in ``queries.jsonl``.
     out_dir : Path or None
         Where the outputs were written (``None``: not kept).
+    resumed : int
+        Rows taken from the checkpoint by ``resume`` (not recomputed).
     """
 
     summaries: tuple
     rows: tuple
     out_dir: Path | None
+    resumed: int = 0
 
     def summary(self, cage: str):
         """The summary of one cage by name."""
@@ -117,6 +121,9 @@ def verify(
     overwrite: bool = False,
     max_queries: int = DEFAULT_LIMITS.queries,
     plots: bool = False,
+    scheduler: str | None = None,
+    progress=None,
+    verbosity: int = NORMAL,
 ) -> BatchResult:
     """Run the escape-distance batch of a config, as ``cageplan verify`` does.
 
@@ -135,6 +142,12 @@ def verify(
         Refuse larger batches (``--max-queries``).
     plots : bool
         Write the PNG plots too.
+    scheduler : str, optional
+        A dask.distributed scheduler's address: run the queries on its workers.
+    progress : text stream, optional
+        Where the preflight lines and the batch's progress go (``None``: nowhere).
+    verbosity : int
+        ``cageplan.progress.QUIET``, ``NORMAL`` or ``VERBOSE``.
 
     Returns
     -------
@@ -153,19 +166,36 @@ def verify(
 
     if not hasattr(config, "cages"):
         config = load_config(config)
-    check_query_budget(config, max_queries)
-    problems = preflight_problems(config)
+    check_query_budget(config, max_queries)  # before preflight's geometry
+    problems = preflight_problems(config, report=status_lines(progress if verbosity > QUIET else None))
     if problems:
         raise ConfigError(problems, source=str(config.path))
     began = time.time()
 
     def run(folder: Path) -> BatchResult:
-        runner = Runner(config, folder, workers=workers, resume=resume, overwrite=overwrite, max_queries=max_queries)
+        runner = Runner(
+            config,
+            folder,
+            workers=workers,
+            resume=resume,
+            overwrite=overwrite,
+            max_queries=max_queries,
+            progress=progress,
+            scheduler=scheduler,
+            verbosity=verbosity,
+        )
         summaries, rows = runner.run()
         write_outputs(
-            config, folder, summaries, rows, started=began, workers=workers, plots=plots, resumed=runner.reused
+            config,
+            folder,
+            summaries,
+            rows,
+            started=began,
+            workers=scheduler or workers,
+            plots=plots,
+            resumed=runner.reused,
         )
-        return BatchResult(tuple(summaries), tuple(rows), folder if out is not None else None)
+        return BatchResult(tuple(summaries), tuple(rows), folder if out is not None else None, runner.reused)
 
     if out is not None:
         return run(Path(out))

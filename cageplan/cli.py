@@ -233,13 +233,12 @@ def _restore_signal_handlers(previous: dict) -> None:
 
 
 def verify(args) -> int:
+    from .api import verify as run_batch
     from .checkpoint import check_output
     from .config import load_config
     from .errors import ConfigError
-    from .preflight import preflight_problems
-    from .progress import NORMAL, QUIET, VERBOSE
-    from .report.outputs import write_outputs
-    from .runner import Runner, check_query_budget, default_workers
+    from .progress import NORMAL, QUIET, VERBOSE, status_lines
+    from .runner import default_workers
 
     if args.workers is not None and args.workers < 1:
         raise ConfigError([f"--workers: must be >= 1, got {args.workers}"], source="command line")
@@ -256,55 +255,27 @@ def verify(args) -> int:
     check_output(out_dir, resume=args.resume, overwrite=args.overwrite)
     loading = time.perf_counter()
     config = load_config(args.config)
-    progress = _ProgressLines(None if args.quiet else sys.stderr)
-    progress(
-        f"loaded {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages "
-        f"({time.perf_counter() - loading:.1f} s)"
-    )
-    check_query_budget(config, args.max_queries or DEFAULT_LIMITS.queries)  # before preflight's geometry
-    problems = preflight_problems(config, report=progress)
-    if problems:
-        raise ConfigError(problems, source=str(args.config))
-    workers = args.workers or default_workers()
-    started = time.time()
-    runner = Runner(
+    verbosity = QUIET if args.quiet else VERBOSE if args.verbose else NORMAL
+    report = status_lines(None if args.quiet else sys.stderr)
+    if report is not None:
+        report(
+            f"loaded {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages "
+            f"({time.perf_counter() - loading:.1f} s)"
+        )
+    batch = run_batch(
         config,
         out_dir,
-        workers=workers,
+        args.workers or default_workers(),
         resume=args.resume,
-        progress=sys.stderr,
-        scheduler=args.scheduler,
         overwrite=args.overwrite,
         max_queries=args.max_queries or DEFAULT_LIMITS.queries,
-        verbosity=QUIET if args.quiet else VERBOSE if args.verbose else NORMAL,
-    )
-    summaries, rows = runner.run()
-    write_outputs(
-        config,
-        out_dir,
-        summaries,
-        rows,
-        started=started,
-        workers=args.scheduler or workers,
         plots=not args.no_plots,
-        resumed=runner.reused,
+        scheduler=args.scheduler,
+        progress=sys.stderr,
+        verbosity=verbosity,
     )
-    sys.stdout.write(_summary_text(summaries, out_dir, runner.reused, config.lengths))
+    sys.stdout.write(_summary_text(batch.summaries, out_dir, batch.resumed, config.lengths))
     return EXIT_OK
-
-
-class _ProgressLines:
-    """Status lines before the batch starts: one updating line on a terminal, plain lines elsewhere."""
-
-    def __init__(self, stream):
-        self.stream = stream
-        self.tty = hasattr(stream, "isatty") and stream.isatty()
-
-    def __call__(self, text: str) -> None:
-        if self.stream is None:
-            return
-        self.stream.write(("\r\x1b[K" + text) if self.tty else text + "\n")
-        self.stream.flush()
 
 
 def list_pairs(args) -> int:

@@ -25,6 +25,22 @@ QUIET, NORMAL, VERBOSE = 0, 1, 2
 COUNTED = {"escaped": "escaped", "no_escape_found": "caged", "uncertified": "uncertified", "invalid_start": "invalid"}
 
 
+def status_lines(stream):
+    """A writer of status lines before the batch starts: one updating line on a terminal, plain lines elsewhere.
+
+    Returns ``None`` for no stream, so callers can pass it on as "no report".
+    """
+    if stream is None:
+        return None
+    tty = hasattr(stream, "isatty") and stream.isatty()
+
+    def write(text: str) -> None:
+        stream.write(("\r\x1b[K" + text) if tty else text + "\n")
+        stream.flush()
+
+    return write
+
+
 @dataclass
 class Counts:
     """Finished queries of a batch by outcome."""
