@@ -29,7 +29,7 @@ def main() -> None:
     caged_max = _caged_max(settings, cage)
     plan = RingPlan(robot, cage, settings, caged_max - settings["margin"], caged_max)
     initial = np.asarray(settings["initial"], dtype=np.float64)
-    fingers = [xy for _, xy, _ in cage.family.fingers]
+    fingers = [finger.xy for finger in cage.family.fingers]
     middle = 0.5 * (fingers[0] + fingers[1])
     y = np.append((fingers[0] - fingers[1]) / np.linalg.norm(fingers[0] - fingers[1]), 0.0)
     z = np.array([0.0, 0.0, -1.0])

@@ -166,7 +166,8 @@ def verify(
 
     if not hasattr(config, "cages"):
         config = load_config(config)
-    check_query_budget(config, max_queries)  # before preflight's geometry
+    config.build()  # every cage's build problems in one ConfigError, before any query
+    check_query_budget(config, max_queries)  # before preflight's collision checks
     problems = preflight_problems(config, report=status_lines(progress if verbosity > QUIET else None))
     if problems:
         raise ConfigError(problems, source=str(config.path))

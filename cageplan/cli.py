@@ -254,12 +254,12 @@ def verify(args) -> int:
     out_dir = args.out or Path("results") / args.config.stem
     check_output(out_dir, resume=args.resume, overwrite=args.overwrite)
     loading = time.perf_counter()
-    config = load_config(args.config)
+    config = load_config(args.config).build()  # every build problem of every cage in one message
     verbosity = QUIET if args.quiet else VERBOSE if args.verbose else NORMAL
     report = status_lines(None if args.quiet else sys.stderr)
     if report is not None:
         report(
-            f"loaded {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages "
+            f"loaded and built {args.config.name}: {len(config.objects)} objects, {len(config.cages)} cages "
             f"({time.perf_counter() - loading:.1f} s)"
         )
     batch = run_batch(

@@ -8,6 +8,7 @@ the bad value and what was expected; :func:`load_config` raises one
 from __future__ import annotations
 
 import difflib
+import functools
 import hashlib
 import json
 import re
@@ -17,8 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .cages import CAGE_TYPES
-from .errors import ConfigError
-from .geometry.shapes import Shape
+from .errors import ConfigError, GeometryError
 from .limits import DEFAULT_LIMITS, SEED_RANGE
 from .planners import (
     DEFAULT_PORTFOLIO,
@@ -31,6 +31,7 @@ from .planners import (
 from .schema import (  # noqa: F401  (parse_* and read_yaml are re-exported: config is where users look)
     COLLISION_MODES,
     BodySpec,
+    ObjectSpec,
     Problems,
     _check_mapping_size,
     _fmt,
@@ -95,29 +96,6 @@ class ToleranceSettings:
 
 
 @dataclass(frozen=True)
-class ObjectSpec:
-    """A named object: its shape in its own frame.
-
-    Attributes
-    ----------
-    name : str
-    shape : Shape
-    collision : str
-        ``"mesh"`` or ``"convex"``.
-    notes : tuple of str
-        Mesh-check warnings and decomposition error, for reports.
-    files : dict of str to str
-        The files read to build it (resolved path -> sha256 of the bytes).
-    """
-
-    name: str
-    shape: Shape
-    collision: str = "mesh"
-    notes: tuple = ()
-    files: dict = field(default_factory=dict)  #: files read for the object: path -> sha256
-
-
-@dataclass(frozen=True)
 class SeparationSpec:
     """Separations to evaluate.
 
@@ -144,31 +122,102 @@ class SeparationSpec:
 
 @dataclass(frozen=True)
 class CageSpec:
-    """One cage family: a builder plus what to search.
+    """One cage entry, parsed: its type's parameters plus what to search.
+
+    Loading a config stops here. The family (hull pairs, holes, FCL contacts,
+    analytic references) is built on the first use of :attr:`family`, or for
+    every cage at once by :meth:`Config.build`, which lists every build
+    problem together.
 
     Attributes
     ----------
     name, type, object : str
-    family : object
-        The cage builder's family; ``family.scene(s)`` gives a Scene.
-    separation : SeparationSpec
+    path : str
+        The entry's key path (``cages[2]``).
+    params : CageParams
+        The type's parsed keys (:mod:`cageplan.cages`).
+    object_spec : ObjectSpec
+    object_pose : (4, 4) float
+    environment : tuple of BodySpec
+    requested : SeparationSpec
+        The separations as written (``above_contact`` ones are still relative).
     search : str
         ``"sweep"`` or ``"bisect"``.
     planner : PlannerSettings
     tolerances : ToleranceSettings
     config_hash : str
         Hash of everything that determines this cage's answers.
+    source : str
+        The config file, for error messages.
     """
 
     name: str
     type: str
     object: str
-    family: object
-    separation: SeparationSpec
+    path: str
+    params: object
+    object_spec: ObjectSpec
+    object_pose: np.ndarray
+    environment: tuple
+    requested: SeparationSpec
     search: str
     planner: PlannerSettings
     tolerances: ToleranceSettings
     config_hash: str
+    source: str = "config"
+    contact_key: str = "tolerances.contact"  #: where the contact tolerance was set, for its error
+
+    @functools.cached_property
+    def family(self):
+        """The cage family ``s -> Scene``, built on first use.
+
+        Raises
+        ------
+        ConfigError
+            A geometric fact that makes this entry unusable, with its key path.
+        """
+        problems = self.build_problems()
+        if problems:
+            raise ConfigError(problems, source=self.source)
+        return self.__dict__["family"]
+
+    def build_problems(self) -> list:
+        """Build the family (once) and return the problems that stopped it (empty: built)."""
+        if "family" in self.__dict__:
+            return []
+        problems = []
+        contact = self.tolerances.contact
+        if contact is not None:
+            half = 0.5 * self.object_spec.shape.thinnest_feature()
+            if contact >= half:
+                problems.append(
+                    f"{self.contact_key}: must be less than half the thinnest "
+                    f"feature of object {self.object!r} ({_fmt(half)}): eroded by it, the object would vanish; "
+                    f"got {_fmt(contact)}"
+                )
+                return problems
+        try:
+            family = CAGE_TYPES[self.type].build(self.params, self.object_spec, self.object_pose, self.environment)
+        except ConfigError as exc:
+            return list(exc.problems)
+        except GeometryError as exc:
+            return [f"{self.path}: {exc}"]
+        if self.requested.relative and family.contact_separation is None:
+            return [
+                f"{self.path}.separation.above_contact: cage type {self.type!r} has no contact separation to start from"
+            ]
+        self.__dict__["family"] = family
+        return []
+
+    @functools.cached_property
+    def separation(self) -> SeparationSpec:
+        """The separations to search, absolute (``above_contact`` is resolved by building the family)."""
+        if not self.requested.relative:
+            return self.requested
+        contact = self.family.contact_separation
+        return SeparationSpec(
+            values=tuple(round(contact + v, 12) for v in self.requested.values), tolerance=self.requested.tolerance
+        )
 
 
 @dataclass(frozen=True)
@@ -182,6 +231,19 @@ class Config:
     raw: dict = field(repr=False, default_factory=dict)
     files: dict = field(default_factory=dict)  #: every file the config read: path -> sha256
     display_units: str = "mm"  #: the unit people read lengths in (CSV and JSON keep ``units``)
+
+    def build(self) -> "Config":
+        """Build every cage's family now, and raise one ConfigError listing every build problem.
+
+        Returns
+        -------
+        config : Config
+            ``self``, for chaining (``load_config(path).build()``).
+        """
+        problems = [problem for cage in self.cages for problem in cage.build_problems()]
+        if problems:
+            raise ConfigError(problems, source=str(self.path))
+        return self
 
     @property
     def lengths(self):
@@ -359,19 +421,6 @@ COMMON_CAGE_KEYS = (
 CAGE_NAME = re.compile(r"[A-Za-z0-9._-]+")
 
 
-def _check_contact_tolerance(problems: Problems, path: str, raw: dict, obj: ObjectSpec, contact: float) -> None:
-    """The object eroded by the contact tolerance must keep some volume."""
-    half = 0.5 * obj.shape.thinnest_feature()
-    if contact >= half:
-        where = "tolerances.contact" if "tolerances" in raw and "contact" in (raw.get("tolerances") or {}) else None
-        key = _join(path, where) if where else "tolerances.contact"
-        problems.add(
-            key,
-            f"must be less than half the thinnest feature of object {obj.name!r} ({_fmt(half)}): "
-            f"eroded by it, the object would vanish; got {_fmt(contact)}",
-        )
-
-
 def _cage_types() -> dict:
     return CAGE_TYPES
 
@@ -418,7 +467,9 @@ def load_config(source, base_dir=None) -> Config:
             with problems.file_scope() as files:
                 shape, collision, notes = parse_shape(problems, f"objects.{name}", spec)
             if shape is not None:
-                objects[name] = ObjectSpec(name=str(name), shape=shape, collision=collision, notes=notes, files=files)
+                objects[name] = ObjectSpec(
+                    name=str(name), source_shape=shape, collision=collision, read_notes=notes, files=files
+                )
     elif "objects" in raw:
         problems.add("objects", f"must be a mapping of name -> shape, got {_fmt(raw_objects)}")
 
@@ -429,7 +480,9 @@ def load_config(source, base_dir=None) -> Config:
         raw_cages = []
     names_seen = set()
     for index, raw_cage in enumerate(raw_cages):
-        cage = parse_cage(problems, f"cages[{index}]", raw_cage, index, objects, raw_objects, planner, tolerances)
+        cage = parse_cage(
+            problems, f"cages[{index}]", raw_cage, index, objects, raw_objects, planner, tolerances, source=str(path)
+        )
         if cage is not None:
             if cage.name in names_seen:
                 problems.add(f"cages[{index}].name", f"duplicate cage name {cage.name!r}")
@@ -448,7 +501,9 @@ def load_config(source, base_dir=None) -> Config:
     )
 
 
-def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolerances) -> CageSpec | None:
+def parse_cage(
+    problems, path, raw, index, objects, raw_objects, planner, tolerances, source: str = "config"
+) -> CageSpec | None:
     cage_types = _cage_types()
     if not isinstance(raw, dict):
         problems.add(path, f"must be a mapping, got {_fmt(raw)}")
@@ -456,8 +511,10 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     kind = problems.choice(_join(path, "type"), raw.get("type", "custom"), tuple(cage_types))
     if kind is None:
         return None
-    builder = cage_types[kind]
-    problems.mapping(path, raw, COMMON_CAGE_KEYS + builder.keys, required=("object", "separation") + builder.required)
+    cage_type = cage_types[kind]
+    problems.mapping(
+        path, raw, COMMON_CAGE_KEYS + cage_type.keys, required=("object", "separation") + cage_type.required
+    )
     name = str(raw.get("name", f"cage{index}"))
     if not CAGE_NAME.fullmatch(name):
         # names become file names (plots/<name>.png): no path separators, nothing a shell or a browser trips on
@@ -488,8 +545,6 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
     cage_planner = parse_planner(problems, _join(path, "planner"), raw.get("planner"), planner)
     cage_tolerances = parse_tolerances(problems, _join(path, "tolerances"), raw.get("tolerances"), tolerances)
     object_pose = parse_pose(problems, _join(path, "object_pose"), raw.get("object_pose"))
-    if obj is not None and cage_tolerances.contact is not None:
-        _check_contact_tolerance(problems, path, raw, obj, cage_tolerances.contact)
     environment = []
     raw_env = raw.get("environment", [])
     if not isinstance(raw_env, list):
@@ -500,22 +555,11 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
         if parsed is not None:
             environment.append(parsed)
     count_before = len(problems.items)
-    # Builders validate their keys even without a usable object, so every
-    # problem is reported in one go; they return None when obj is None.
+    # Types validate their keys even without a usable object, so every problem is reported in one go.
     with problems.file_scope() as cage_files:
-        family = builder.build(problems, path, raw, obj, object_pose, tuple(environment))
-    if family is None or separation is None or len(problems.items) > count_before:
+        params = cage_type.parse(problems, path, raw)
+    if params is None or obj is None or separation is None or len(problems.items) > count_before:
         return None
-    if separation.relative:
-        if family.contact_separation is None:
-            problems.add(
-                _join(path, "separation.above_contact"), f"cage type {kind!r} has no contact separation to start from"
-            )
-            return None
-        contact = family.contact_separation
-        separation = SeparationSpec(
-            values=tuple(round(contact + v, 12) for v in separation.values), tolerance=separation.tolerance
-        )
     digest = hashlib.sha256(
         json.dumps(
             {
@@ -530,14 +574,21 @@ def parse_cage(problems, path, raw, index, objects, raw_objects, planner, tolera
             default=str,
         ).encode()
     ).hexdigest()[:16]
+    own_contact = isinstance(raw.get("tolerances"), dict) and "contact" in raw["tolerances"]
     return CageSpec(
         name=name,
         type=kind,
         object=str(object_name),
-        family=family,
-        separation=separation,
+        path=path,
+        params=params,
+        object_spec=obj,
+        object_pose=object_pose,
+        environment=tuple(environment),
+        requested=separation,
         search=search,
         planner=cage_planner,
         tolerances=cage_tolerances,
         config_hash=digest,
+        source=source,
+        contact_key=_join(path, "tolerances.contact") if own_contact else "tolerances.contact",
     )

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import contextlib
 import difflib
+import functools
 import hashlib
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,53 @@ class BodySpec:
     pose: np.ndarray
     direction: np.ndarray | None = None
     soft_layer: float = 0.0
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    """A named object, as read: its shape in its own frame.
+
+    Loading a config reads and checks the mesh file but computes nothing from
+    it; a convex decomposition (``collision: convex``) runs on the first use
+    of :attr:`shape`, when the cage is built.
+
+    Attributes
+    ----------
+    name : str
+    source_shape : Shape
+        The primitive or the triangle mesh as read.
+    collision : str
+        ``"mesh"`` or ``"convex"``.
+    read_notes : tuple of str
+        Mesh-check warnings from reading the file.
+    files : dict of str to str
+        The files read for it (resolved path -> sha256 of the bytes).
+    """
+
+    name: str
+    source_shape: Shape
+    collision: str = "mesh"
+    read_notes: tuple = ()
+    files: dict = field(default_factory=dict)
+
+    @functools.cached_property
+    def _collision_shape(self) -> tuple:
+        if self.collision != "convex" or self.source_shape.is_primitive:
+            return self.source_shape, ()
+        from .geometry.decompose import decompose
+
+        shape, dec = decompose(self.source_shape.to_trimesh())
+        return shape, (f"convex decomposition: {dec.pieces} pieces, max outside {dec.max_outside:.3g}",)
+
+    @property
+    def shape(self) -> Shape:
+        """The shape collisions use: the mesh, or its convex decomposition."""
+        return self._collision_shape[0]
+
+    @property
+    def notes(self) -> tuple:
+        """Mesh-check warnings and the decomposition's summary, for reports."""
+        return self.read_notes + self._collision_shape[1]
 
 
 # --------------------------------------------------------------------------
@@ -258,13 +306,8 @@ def parse_shape(problems: Problems, path: str, raw, allowed_extra=()) -> tuple[S
         return None, collision, ()
     problems.record_file(full)
     shape = Shape.from_mesh(mesh, source=str(full))
-    notes = tuple(report.warnings())
-    if collision == "convex":
-        from .geometry.decompose import decompose
-
-        shape, dec = decompose(mesh)
-        notes += (f"convex decomposition: {dec.pieces} pieces, max outside {dec.max_outside:.3g}",)
-    return shape, collision, notes
+    # a convex decomposition is geometry: ObjectSpec runs it when the cage is built
+    return shape, collision, tuple(report.warnings())
 
 
 def parse_primitive(problems: Problems, path: str, raw) -> Shape | None:

@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .bisection import bisect_transition, step_until_fails
 from .scene import Scene
 
 log = logging.getLogger(__name__)
@@ -123,18 +124,11 @@ def soft_contact_max(family, start: float = 0.0) -> float | None:
     if not pressed(start):
         log.warning("soft layers do not all touch the object at separation %.6g: no caging-based grasp", start)
         return None
-    low, step = start, scale / 8.0
-    high = low + step
-    while pressed(high):
-        low, step = high, 2.0 * step
-        high = low + step
-        if high - start > SEARCH_SPAN * scale:
-            log.warning("soft layers never leave the object as the effectors open; soft_contact_max undefined")
-            return None
-    while high - low > CONTACT_TOLERANCE * scale:
-        middle = 0.5 * (low + high)
-        low, high = (middle, high) if pressed(middle) else (low, middle)
-    return float(low)
+    bracket = step_until_fails(pressed, start, scale / 8.0, SEARCH_SPAN * scale, growth=2.0)
+    if bracket is None:
+        log.warning("soft layers never leave the object as the effectors open; soft_contact_max undefined")
+        return None
+    return bisect_transition(pressed, bracket.holds, bracket.fails, CONTACT_TOLERANCE * scale).holds
 
 
 def has_soft_parts(scene: Scene) -> bool:

@@ -83,7 +83,7 @@ cages:
 def test_ring_cage_of_a_torus_escapes_just_above_the_tube_diameter(write_config, tmp_path):
     config = load_config(write_config(RING_CAGE))
     family = config.cages[0].family
-    assert family.fingers[0][1] == pytest.approx([0.01, -0.02], abs=1e-6)  # finger in the hole's centre
+    assert family.fingers[0].xy == pytest.approx([0.01, -0.02], abs=1e-6)  # finger in the hole's centre
     assert family.analytic["analytic_escape_lower"] == pytest.approx(0.016, abs=2e-5)  # mesh: 0.5 % r below
     summaries, _ = Runner(config, tmp_path / "out", workers=2).run()
     assert 0.016 < summaries[0].escape_min <= 0.019
@@ -114,8 +114,9 @@ def test_ring_cage_errors(write_config, tmp_path):
         load_config(write_config(text))
     assert error.value.problems == [f"cages[0].finger: effector file not found: {tmp_path / 'missing.yaml'}"]
     text = RING_CAGE.replace(f"finger: {FINGER}", f"finger: {FINGER}\n    holes: [3]")
+    config = load_config(write_config(text))  # parsing finds nothing wrong: the holes are geometry
     with pytest.raises(ConfigError) as error:
-        load_config(write_config(text))
+        config.build()
     assert error.value.problems == [
         "cages[0].holes: holes [3] do not exist or cannot take a finger of radius 0.004; found: "
         "[0] area 0.003212, inscribed radius 0.03196"
@@ -139,7 +140,7 @@ cages:
 
 def test_spread_mode_closes_the_fingers_at_a_fixed_tip_height(write_config):
     family = load_config(write_config(SPREAD)).cages[0].family
-    (_, a, _), (_, b, _) = family.fingers
+    a, b = (finger.xy for finger in family.fingers)
     hole_spread = float(np.linalg.norm(a - b))
     contact = family.contact_separation
     assert 0.05 < contact < hole_spread

@@ -50,8 +50,8 @@ cages:
       top_view_image: {{file: top.png, pixels_per_metre: {PPM}, origin: [{camera.origin[0]}, {camera.origin[1]}]}}}}
 """
     cages = {c.name: c.family for c in load_config(write_config(text)).cages}
-    for (_, a, _), (_, b, _) in zip(cages["picture"].fingers, cages["mesh"].fingers):
-        assert np.linalg.norm(a - b) < 0.5 / PPM
+    for picture, mesh in zip(cages["picture"].fingers, cages["mesh"].fingers):
+        assert np.linalg.norm(picture.xy - mesh.xy) < 0.5 / PPM
     assert cages["picture"].analytic["analytic_escape_lower"] == pytest.approx(
         cages["mesh"].analytic["analytic_escape_lower"], abs=1e-6
     )

@@ -373,7 +373,7 @@ class RingPlan(_DownwardGripperPlan):
 
     def run(self, initial):
         links = self.settings["effector_links"]
-        fingers = [xy for _, xy, _ in self.family.fingers]
+        fingers = [finger.xy for finger in self.family.fingers]
         if len(fingers) != 2 or len(links) != 2:
             raise PlanningFailure("ring plans need a two-finger cage and two effector links (left, right fingertips)")
         robot = self.robot

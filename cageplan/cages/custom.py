@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from ..scene import Body, CageFamily, centred_object
-
-keys = ("effectors", "contact_separation", "analytic")
-required = ("effectors",)
+from .base import CageParams, static_bodies
 
 
 @dataclass(frozen=True)
@@ -38,51 +36,80 @@ class CustomFamily(CageFamily):
         return tuple(axes)
 
 
-class SoftCageType:
+@dataclass(frozen=True)
+class CustomParams(CageParams):
+    """A custom entry, parsed.
+
+    Attributes
+    ----------
+    bodies : tuple of BodySpec
+        The effectors at ``s = 0``, each with its direction.
+    contact_separation : float or None
+    analytic : dict of str to float
+        Reference values the user states, shown beside the verdicts.
+    """
+
+    bodies: tuple = ()
+    contact_separation: float | None = None
+    analytic: dict = field(default_factory=dict)
+
+
+class CustomCageType:
+    """``type: custom``: effectors listed explicitly (a :class:`~cageplan.cages.base.CageType`)."""
+
+    name = "custom"
+    keys = ("effectors", "contact_separation", "analytic")
+    required = ("effectors",)
+
+    def parse(self, problems, path, raw) -> CustomParams | None:
+        from ..schema import parse_body
+
+        raw_effectors = raw.get("effectors")
+        if not isinstance(raw_effectors, list) or not raw_effectors:
+            problems.add(f"{path}.effectors", f"must be a non-empty list of bodies, got {raw_effectors!r}")
+            return None
+        bodies = [
+            parse_body(problems, f"{path}.effectors[{i}]", b, i, moving=True) for i, b in enumerate(raw_effectors)
+        ]
+        contact = raw.get("contact_separation")
+        if contact is not None:
+            contact = problems.number(f"{path}.contact_separation", contact, nonnegative=True)
+        analytic = {}
+        raw_analytic = raw.get("analytic", {})
+        if not isinstance(raw_analytic, dict):
+            problems.add(f"{path}.analytic", f"must be a mapping of name -> number, got {raw_analytic!r}")
+        else:
+            for name, value in raw_analytic.items():
+                number = problems.number(f"{path}.analytic.{name}", value)
+                if number is not None:
+                    analytic[str(name)] = number
+        if any(b is None for b in bodies):
+            return None
+        return CustomParams(path=path, bodies=tuple(bodies), contact_separation=contact, analytic=analytic)
+
+    def build(self, params: CustomParams, obj, object_pose, environment) -> CustomFamily:
+        family = CustomFamily(
+            object=centred_object(obj.name, obj.shape, object_pose),
+            environment=static_bodies(environment),
+            contact_separation=params.contact_separation,
+            analytic=dict(params.analytic),
+            bodies=params.bodies,
+        )
+        if any(b.soft_layer > 0 for b in params.bodies):
+            from ..soft import soft_contact_max
+
+            family = replace(family, soft_contact_max=soft_contact_max(family, start=params.contact_separation or 0.0))
+        return family
+
+
+class SoftCageType(CustomCageType):
     """``type: soft``: a custom cage whose effectors must include soft layers (caging-based grasping)."""
 
-    keys = keys
-    required = required
+    name = "soft"
 
-    def build(self, problems, path, raw, obj, object_pose, environment):
+    def parse(self, problems, path, raw) -> CustomParams | None:
         effectors = raw.get("effectors")
         if isinstance(effectors, list) and not any(isinstance(e, dict) and e.get("soft_layer") for e in effectors):
             problems.add(f"{path}.effectors", "a soft cage needs at least one effector with soft_layer > 0, got none")
             return None
-        return build(problems, path, raw, obj, object_pose, environment)
-
-
-def build(problems, path, raw, obj, object_pose, environment):
-    from ..schema import parse_body
-
-    raw_effectors = raw.get("effectors")
-    if not isinstance(raw_effectors, list) or not raw_effectors:
-        problems.add(f"{path}.effectors", f"must be a non-empty list of bodies, got {raw_effectors!r}")
-        return None
-    bodies = [parse_body(problems, f"{path}.effectors[{i}]", b, i, moving=True) for i, b in enumerate(raw_effectors)]
-    contact = raw.get("contact_separation")
-    if contact is not None:
-        contact = problems.number(f"{path}.contact_separation", contact, nonnegative=True)
-    analytic = {}
-    raw_analytic = raw.get("analytic", {})
-    if not isinstance(raw_analytic, dict):
-        problems.add(f"{path}.analytic", f"must be a mapping of name -> number, got {raw_analytic!r}")
-    else:
-        for name, value in raw_analytic.items():
-            number = problems.number(f"{path}.analytic.{name}", value)
-            if number is not None:
-                analytic[str(name)] = number
-    if obj is None or any(b is None for b in bodies):
-        return None
-    family = CustomFamily(
-        object=centred_object(obj.name, obj.shape, object_pose),
-        environment=tuple(Body(b.name, b.shape, b.pose) for b in environment),
-        contact_separation=contact,
-        analytic=analytic,
-        bodies=tuple(bodies),
-    )
-    if any(b.soft_layer > 0 for b in bodies):
-        from ..soft import soft_contact_max
-
-        family = replace(family, soft_contact_max=soft_contact_max(family, start=contact or 0.0))
-    return family
+        return super().parse(problems, path, raw)

@@ -15,7 +15,7 @@ opening whose pin gap stays below the smallest projection width among the
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -24,9 +24,8 @@ from ..geometry.projection import projection_grid
 from ..geometry.shapes import Shape
 from ..geometry.transforms import pose_matrix, rpy_to_matrix
 from ..scene import Body, CageFamily, centred_object
+from .base import CageParams, static_bodies
 
-keys = ("gripper_file", "gripper", "tilt_range")
-required = ("gripper_file",)
 GRIPPER_KEYS = ("name", "description", "pin_radius", "opening_ratio", "palm_thickness", "palm_gap")
 
 
@@ -94,47 +93,78 @@ def load_gripper(problems, key, value) -> GripperSpec | None:
     return GripperSpec(**values)
 
 
-def build(problems, path, raw, obj, object_pose, environment):
-    gripper = load_gripper(problems, f"{path}.gripper_file", raw.get("gripper_file")) if "gripper_file" in raw else None
-    placement = raw.get("gripper", {})
-    placement = problems.mapping(f"{path}.gripper", placement, ("x", "y", "yaw")) or {}
-    coordinates = {k: problems.number(f"{path}.gripper.{k}", placement[k]) for k in placement}
-    tilt = 30.0
-    if "tilt_range" in raw:
-        tilt = problems.number(f"{path}.tilt_range", raw["tilt_range"], positive=True) or tilt
-    if gripper is None or obj is None or None in coordinates.values():
-        return None
-    mesh = obj.shape.to_trimesh().copy()
-    mesh.apply_transform(object_pose)
-    bounds = np.asarray(mesh.bounds)
-    centre = 0.5 * (bounds[0, :2] + bounds[1, :2])
-    centre = np.array([coordinates.get("x", centre[0]), coordinates.get("y", centre[1])])
-    table_top = float(bounds[0, 2])
-    palm_bottom = float(bounds[1, 2] + gripper.palm_gap)
-    size = float(np.linalg.norm(bounds[1] - bounds[0]))
-    # analytic reference: the narrowest projection among orientations that fit under the palm
-    angles = np.linspace(-tilt, tilt, 31)
-    grid = projection_grid(mesh.vertices - [0, 0, table_top], angles, angles)
-    reachable = grid.height <= palm_bottom - table_top
-    analytic = {}
-    if reachable.any():
-        width = float(grid.width[reachable].min())
-        analytic["analytic_caged_max"] = caged_opening_max(width, gripper.pin_radius, gripper.opening_ratio)
-        analytic["reachable_width_min"] = width
-    table = Body(
-        "table",
-        Shape.primitive("box", extents=[4 * size, 4 * size, 0.2 * size]),
-        pose_matrix([centre[0], centre[1], table_top - 0.1 * size]),
-    )
-    return FourPinFamily(
-        object=centred_object(obj.name, obj.shape, object_pose),
-        environment=tuple(Body(b.name, b.shape, b.pose) for b in environment) + (table,),
-        contact_separation=None,
-        analytic=analytic,
-        gripper=gripper,
-        centre=centre,
-        yaw_deg=float(coordinates.get("yaw", 0.0)),
-        table_top=table_top,
-        palm_bottom=palm_bottom,
-        palm_size=3 * size,
-    )
+@dataclass(frozen=True)
+class FourPinParams(CageParams):
+    """A four-pin entry, parsed.
+
+    Attributes
+    ----------
+    gripper : GripperSpec
+    placement : dict
+        ``x``, ``y`` (world top view) and ``yaw`` (degrees) that were given.
+    tilt_range : float
+        Degrees of roll and pitch the analytic reference scans.
+    """
+
+    gripper: GripperSpec | None = None
+    placement: dict = field(default_factory=dict)
+    tilt_range: float = 30.0
+
+
+class FourPinCageType:
+    """``type: four-pin`` (a :class:`~cageplan.cages.base.CageType` registry entry)."""
+
+    name = "four-pin"
+    keys = ("gripper_file", "gripper", "tilt_range")
+    required = ("gripper_file",)
+
+    def parse(self, problems, path, raw) -> FourPinParams | None:
+        gripper = None
+        if "gripper_file" in raw:
+            gripper = load_gripper(problems, f"{path}.gripper_file", raw.get("gripper_file"))
+        placement = raw.get("gripper", {})
+        placement = problems.mapping(f"{path}.gripper", placement, ("x", "y", "yaw")) or {}
+        coordinates = {k: problems.number(f"{path}.gripper.{k}", placement[k]) for k in placement}
+        tilt = 30.0
+        if "tilt_range" in raw:
+            tilt = problems.number(f"{path}.tilt_range", raw["tilt_range"], positive=True) or tilt
+        if gripper is None or None in coordinates.values():
+            return None
+        return FourPinParams(path=path, gripper=gripper, placement=coordinates, tilt_range=tilt)
+
+    def build(self, params: FourPinParams, obj, object_pose, environment) -> FourPinFamily:
+        gripper, coordinates, tilt = params.gripper, params.placement, params.tilt_range
+        mesh = obj.shape.to_trimesh().copy()
+        mesh.apply_transform(object_pose)
+        bounds = np.asarray(mesh.bounds)
+        centre = 0.5 * (bounds[0, :2] + bounds[1, :2])
+        centre = np.array([coordinates.get("x", centre[0]), coordinates.get("y", centre[1])])
+        table_top = float(bounds[0, 2])
+        palm_bottom = float(bounds[1, 2] + gripper.palm_gap)
+        size = float(np.linalg.norm(bounds[1] - bounds[0]))
+        # analytic reference: the narrowest projection among orientations that fit under the palm
+        angles = np.linspace(-tilt, tilt, 31)
+        grid = projection_grid(mesh.vertices - [0, 0, table_top], angles, angles)
+        reachable = grid.height <= palm_bottom - table_top
+        analytic = {}
+        if reachable.any():
+            width = float(grid.width[reachable].min())
+            analytic["analytic_caged_max"] = caged_opening_max(width, gripper.pin_radius, gripper.opening_ratio)
+            analytic["reachable_width_min"] = width
+        table = Body(
+            "table",
+            Shape.primitive("box", extents=[4 * size, 4 * size, 0.2 * size]),
+            pose_matrix([centre[0], centre[1], table_top - 0.1 * size]),
+        )
+        return FourPinFamily(
+            object=centred_object(obj.name, obj.shape, object_pose),
+            environment=static_bodies(environment) + (table,),
+            contact_separation=None,
+            analytic=analytic,
+            gripper=gripper,
+            centre=centre,
+            yaw_deg=float(coordinates.get("yaw", 0.0)),
+            table_top=table_top,
+            palm_bottom=palm_bottom,
+            palm_size=3 * size,
+        )

@@ -26,9 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..analytic.pairs import EdgeSpan, Trough, cup_pair_caged_max, cup_plate_caged_max, trough_pair_caged_max
+from ..bisection import bisect_transition, step_until_fails
 from ..geometry.hull import element_pairs
 from ..geometry.transforms import pose_matrix
 from ..scene import Body, CageFamily, centred_object
+from .base import CageParams, build_error, static_bodies
 
 log = logging.getLogger(__name__)
 
@@ -65,16 +67,36 @@ class PairFamily(CageFamily):
         return tuple(np.array(a, dtype=np.float64) for a in axes)
 
 
+@dataclass(frozen=True)
+class PairParams(CageParams):
+    """A pair entry, parsed.
+
+    Attributes
+    ----------
+    kind : str
+        ``vertex-vertex``, ``vertex-face`` or ``edge-edge``.
+    effectors : tuple of EffectorSpec
+        One per side, each of a kind that side accepts.
+    pair : str or int
+        ``"auto"`` or the index of the pair among the object's pairs of ``kind``.
+    """
+
+    kind: str = "vertex-vertex"
+    effectors: tuple = ()
+    pair: object = "auto"
+
+
 class PairCageType:
-    """Config parsing and building of one pair cage type (a registry entry)."""
+    """One pair cage type (a :class:`~cageplan.cages.base.CageType` registry entry)."""
 
     keys = ("effectors", "pair")
     required = ("effectors",)
 
     def __init__(self, kind: str):
+        self.name = kind
         self.kind = kind
 
-    def build(self, problems, path, raw, obj, object_pose, environment):
+    def parse(self, problems, path, raw) -> PairParams | None:
         from ..effectors import load_effector
 
         raw_effectors = raw.get("effectors")
@@ -95,23 +117,24 @@ class PairCageType:
         if choice != "auto" and (isinstance(choice, bool) or not isinstance(choice, int) or choice < 0):
             problems.add(f"{path}.pair", f"must be 'auto' or a pair index >= 0, got {choice!r}")
             return None
-        if obj is None or any(e is None for e in effectors):
+        if any(e is None for e in effectors):
             return None
+        return PairParams(path=path, kind=self.kind, effectors=tuple(effectors), pair=choice)
 
+    def build(self, params: PairParams, obj, object_pose, environment) -> PairFamily:
+        path, effectors, choice = params.path, params.effectors, params.pair
         vertices = obj.shape.local_vertices()
         pairs = [p for p in element_pairs(vertices) if p.kind == self.kind]
         if not pairs:
-            problems.add(f"{path}.type", f"object {obj.name!r} has no {self.kind} pair on its convex hull")
-            return None
+            raise build_error(f"{path}.type", f"object {obj.name!r} has no {self.kind} pair on its convex hull")
         if choice == "auto":
             separations = [p.separation for p in pairs]
             index = int(np.argmax(separations) if self.kind == "vertex-vertex" else np.argmin(separations))
         elif choice >= len(pairs):
-            problems.add(
+            raise build_error(
                 f"{path}.pair",
                 f"object {obj.name!r} has {len(pairs)} {self.kind} pairs (0..{len(pairs) - 1}), got {choice}",
             )
-            return None
         else:
             index = choice
         pair = pairs[index]
@@ -161,7 +184,7 @@ class PairCageType:
         )
         return PairFamily(
             object=body,
-            environment=tuple(Body(b.name, b.shape, b.pose) for b in environment),
+            environment=static_bodies(environment),
             contact_separation=contact,
             analytic=analytic,
             contact_frames=tuple(frames),
@@ -241,23 +264,16 @@ def _touching_offset(obj_body, frame, shape, offset, where: str = "effector") ->
     scale = obj_body.shape.bounding_center_radius()[1]
     resolution = 1e-6 * scale
     if collides(resolution):  # penetrates: back off to the first free offset
-        low, high = resolution, scale
-        while collides(high):
-            high *= 2.0
-    elif collides(-resolution):  # touches at the label
+        far = scale
+        while collides(far):
+            far *= 2.0
+        return bisect_transition(collides, resolution, far, resolution).fails
+    if collides(-resolution):  # touches at the label
         return 0.0
-    else:  # does not reach: advance to the first contact
-        step = scale / 50.0
-        high = -resolution
-        low = high - step
-        while not collides(low):
-            high, low = low, low - step
-            if low < -2.0 * scale:
-                # a ring whose hole is wider than the object there: the object passes through it
-                log.warning("%s: never touches the object when advanced along its axis; left at its label", where)
-                return 0.0
-    # collides(low) is True, collides(high) is False (for the advance, low < high as well)
-    while abs(high - low) > resolution:
-        middle = 0.5 * (low + high)
-        low, high = (middle, high) if collides(middle) else (low, middle)
-    return float(high)
+    # does not reach: advance to the first contact
+    advance = step_until_fails(lambda back: not collides(back), -resolution, -scale / 50.0, 2.0 * scale)
+    if advance is None:
+        # a ring whose hole is wider than the object there: the object passes through it
+        log.warning("%s: never touches the object when advanced along its axis; left at its label", where)
+        return 0.0
+    return bisect_transition(collides, advance.fails, advance.holds, resolution).fails

@@ -162,8 +162,7 @@ def run_fourpin(args, stdout) -> int:
     lines.append(f"{len(placements)} caging placements of {len(poses)}; {best}")
     lines.append(
         f"initial cage (yaw 0, centred) squeezes into a basin whose bottom has {region_a.touching[bottom]} pins "
-        "touching: "
-        + ("a form-closure grasp" if form_closure else "not a four-contact grasp")
+        "touching: " + ("a form-closure grasp" if form_closure else "not a four-contact grasp")
     )
     stdout.write("\n".join(lines + [f"written: {out}/placements.csv, attractive.png, placement_summary.json"]) + "\n")
     return 0

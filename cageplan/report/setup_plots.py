@@ -35,10 +35,10 @@ def plot_ring_setup(family, path: Path) -> Path:
         top.plot(*np.vstack([ellipse, ellipse[:1]]).T, "--", color="tab:blue", lw=0.8, zorder=3)
         label_at = (hole.centroid[0], hole.ring[:, 1].max())
         top.annotate(f"[{index}] {hole.area:.3g}", label_at, fontsize=7, ha="center", va="bottom")
-    radius = family.fingers[0][2].param("radius") if family.fingers else 0.0
-    for name, xy, _ in family.fingers:
-        top.add_patch(plt.Circle(xy, radius, color="tab:green", zorder=4))
-        top.annotate(name, xy, fontsize=7, xytext=(4, -10), textcoords="offset points")
+    radius = family.fingers[0].shape.param("radius") if family.fingers else 0.0
+    for finger in family.fingers:
+        top.add_patch(plt.Circle(finger.xy, radius, color="tab:green", zorder=4))
+        top.annotate(finger.name, finger.xy, fontsize=7, xytext=(4, -10), textcoords="offset points")
     top.set_aspect("equal")
     top.set_title("top view: holes (red: used), ellipse fits, fingers")
     for hole_index, band in zip(family.used_holes, family.band_profiles):
