@@ -23,18 +23,18 @@ from cageplan.planning import seed_process
 
 def main() -> None:
     seed_process(1)
-    settings = load_plans(ROOT / "examples" / "plan_scissors.yaml")[0]
-    cage = {c.name: c for c in load_config(settings["cage_config"]).cages}[settings["cage_name"]]
-    robot = load_robot(settings["robot"], base=settings["base"])
+    settings = load_plans(ROOT / "examples" / "plan_scissors.yaml", ROOT / "results")[0]
+    cage = {c.name: c for c in load_config(settings.cage_config).cages}[settings.cage_name]
+    robot = load_robot(settings.robot, base=settings.base)
     caged_max = _caged_max(settings, cage)
-    plan = RingPlan(robot, cage, settings, caged_max - settings["margin"], caged_max)
-    initial = np.asarray(settings["initial"], dtype=np.float64)
+    plan = RingPlan(robot, cage, settings, caged_max - settings.margin, caged_max)
+    initial = np.asarray(settings.initial, dtype=np.float64)
     fingers = [finger.xy for finger in cage.family.fingers]
     middle = 0.5 * (fingers[0] + fingers[1])
     y = np.append((fingers[0] - fingers[1]) / np.linalg.norm(fingers[0] - fingers[1]), 0.0)
     z = np.array([0.0, 0.0, -1.0])
     target = pose_matrix(
-        [middle[0], middle[1], cage.family.table_top + plan.s_pre + settings["approach_height"] + 0.16],
+        [middle[0], middle[1], cage.family.table_top + plan.s_pre + settings.approach_height + 0.16],
         np.column_stack([np.cross(y, z), y, z]),
     )
     arm = list(range(7))
@@ -45,7 +45,7 @@ def main() -> None:
         ik_times.append(time.perf_counter() - began)
         q_goal = result.q
     for _ in range(5):
-        path = plan_joint_path(plan.world, initial, q_goal, settings["time_limit"])
+        path = plan_joint_path(plan.world, initial, q_goal, settings.time_limit)
         path_times.append(path.plan_time_s)
     report(
         "arm_plan_scissors",

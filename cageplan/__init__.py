@@ -5,7 +5,9 @@ The public API (see the README's "Python API" and :mod:`cageplan.api`):
 - records: :class:`Shape`, :class:`Body`, :class:`Scene`, :class:`QuerySettings`,
   :class:`EscapeResult`, :class:`Verdict`, :class:`BatchResult`;
 - :func:`escape` (one certified query), :func:`load_config` (a file or a
-  mapping), :func:`verify` (a whole batch, as ``cageplan verify``);
+  mapping), :func:`verify` (a whole batch, as ``cageplan verify``), whose
+  rows are :class:`QueryRow`;
+- :func:`build_cage`: one cage family from keyword arguments;
 - errors: :class:`CageplanError` and its subclasses.
 
 Heavy modules (OMPL, FCL, trimesh) load on first use of a name, so
@@ -30,6 +32,8 @@ _LAZY = {
     "verify": "cageplan.api",
     "default_settings": "cageplan.api",
     "BatchResult": "cageplan.api",
+    "QueryRow": "cageplan.rows",
+    "build_cage": "cageplan.cages",
     "write_show": "cageplan.view",
     "write_report": "cageplan.view",
 }

@@ -39,8 +39,8 @@ class BatchResult:
     ----------
     summaries : tuple of CageSummary
         One per cage, in config order: ``caged_max``, ``escape_min``, ...
-    rows : tuple of dict
-        Every query's row, as in ``queries.jsonl``.
+    rows : tuple of QueryRow
+        Every query's row (``row.to_dict()`` is its line in ``queries.jsonl``).
     out_dir : Path or None
         Where the outputs were written (``None``: not kept).
     resumed : int
@@ -97,7 +97,7 @@ def escape(scene, settings: QuerySettings | None = None, *, isolated: bool = Tru
         return run_query(scene, settings)
     import multiprocessing
 
-    from .runner import PRELOAD
+    from .jobs import PRELOAD
 
     context = multiprocessing.get_context("forkserver")
     context.set_forkserver_preload(PRELOAD)

@@ -28,6 +28,7 @@ from pathlib import Path
 
 from .errors import ConfigError
 from .query import Verdict
+from .rows import QueryRow, row_key
 
 log = logging.getLogger(__name__)
 
@@ -38,12 +39,8 @@ LOCK_FILE = ROWS_FILE + ".lock"
 REQUIRED_KEYS = ("cage", "object", "separation", "trial", "seed", "planner", "verdict", "config_hash")
 
 
-def row_key(cage: str, separation: float, trial: int, seed: int, config_hash: str) -> tuple:
-    """The identity of a query: what ``--resume`` matches rows by."""
-    return (cage, f"{float(separation):.12g}", int(trial), int(seed), config_hash)
-
-
 def key_of(row: dict) -> tuple:
+    """The :func:`~cageplan.rows.row_key` of a row as read from the file."""
     return row_key(row["cage"], row["separation"], row["trial"], row["seed"], row["config_hash"])
 
 
@@ -105,9 +102,9 @@ def read_checkpoint(path: Path) -> CheckpointContents:
     return contents
 
 
-def read_rows(path: Path) -> list[dict]:
-    """The complete rows of a checkpoint file (fragments skipped)."""
-    return read_checkpoint(path).rows
+def read_rows(path: Path) -> list[QueryRow]:
+    """The complete rows of a checkpoint file (fragments skipped), typed."""
+    return [QueryRow.from_dict(row) for row in read_checkpoint(path).rows]
 
 
 class Checkpoint:
@@ -134,7 +131,7 @@ class Checkpoint:
         self.resume = resume
         self.overwrite = overwrite
         self.hashes = set(hashes)
-        self.done: dict[tuple, dict] = {}
+        self.done: dict[tuple, QueryRow] = {}
         self.foreign = 0
         self.dropped: list[str] = []
         self._lock = None
@@ -196,7 +193,7 @@ class Checkpoint:
                 log.warning("%s: dropped %s", self.path, line)
             for row in contents.rows:
                 if row["config_hash"] in self.hashes:
-                    self.done[key_of(row)] = row
+                    self.done[key_of(row)] = QueryRow.from_dict(row)
                 else:
                     self.foreign += 1
             if self.foreign:
@@ -210,9 +207,9 @@ class Checkpoint:
         self._sink = open(self.path, "a")
 
     # -- writing ------------------------------------------------------------
-    def append(self, row: dict) -> None:
+    def append(self, row: QueryRow) -> None:
         """Write one finished row and flush it to the file."""
-        self._sink.write(json.dumps(row) + "\n")
+        self._sink.write(json.dumps(row.to_dict()) + "\n")
         self._sink.flush()
 
     def __exit__(self, *exc) -> bool:

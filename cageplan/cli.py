@@ -104,6 +104,12 @@ def _parser() -> argparse.ArgumentParser:
         "plan", type=Path, help="plan YAML (robot, cage reference, effector links, initial configuration)"
     )
     plan.add_argument("--out", type=Path, default=None, help="output folder (default results/<plan stem>/)")
+    plan.add_argument(
+        "--results",
+        type=Path,
+        default=Path("results"),
+        help="where verify wrote its results, read when the plan gives no cage.summary (default results/)",
+    )
     plan.add_argument("-v", "--verbose", action="count", default=0)
 
     fourpin = sub.add_parser("fourpin", help="four-pin binary-gripper analysis of a workpiece lying on the table")
@@ -170,7 +176,8 @@ def main(argv=None) -> int:
             from .errors import PlanningFailure
 
             try:
-                return run_plan(args.plan, args.out or Path("results") / args.plan.stem, sys.stdout)
+                out = args.out or Path("results") / args.plan.stem
+                return run_plan(args.plan, out, sys.stdout, results_root=args.results)
             except PlanningFailure as exc:
                 sys.stderr.write(f"error: no plan: {exc}\n")
                 return EXIT_CONFIG

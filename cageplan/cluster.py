@@ -90,7 +90,7 @@ class QueryHelper:
         label : str
             The query's name in error messages.
         payload : bytes
-            The pickled :class:`~cageplan.runner.QueryJob`.
+            The pickled :class:`~cageplan.jobs.QueryJob`.
 
         Raises
         ------

@@ -135,18 +135,18 @@ class BatchProgress:
         per_query = (time.perf_counter() - self.began) / computed
         return per_query * max(0, self.total - self.counts.done)
 
-    def update(self, row: dict, reused: bool = False) -> None:
+    def update(self, row, reused: bool = False) -> None:
         """One query finished (or was taken from the checkpoint)."""
         counts = self.counts
         counts.done += 1
         if reused:
             counts.resumed += 1
-        key = COUNTED.get(row["verdict"])
+        key = COUNTED.get(row.verdict.value)
         if key is not None:
             setattr(counts, key, getattr(counts, key) + 1)
         if self.stream is None:
             return
-        where = f"{row['cage']} s={self.lengths(row['separation'])}"
+        where = f"{row.cage} s={self.lengths(row.separation)}"
         eta = self.eta()
         eta_text = "?" if eta is None else _duration(eta)
         if self._bar is not None:
@@ -165,12 +165,12 @@ class BatchProgress:
                 f"ETA {eta_text}] {counts.text()}; last: {where}"
             )
 
-    def _query_line(self, row: dict, reused: bool) -> str:
+    def _query_line(self, row, reused: bool) -> str:
         elapsed = time.perf_counter() - self.began
-        tail = " (resumed)" if reused else f" ({float(row['time_s']):.2f} s)"
+        tail = " (resumed)" if reused else f" ({row.time_s:.2f} s)"
         return (
-            f"[{self.counts.done}/{self.total} {elapsed:6.1f}s] {row['cage']} s={self.lengths(row['separation'])} "
-            f"trial {row['trial']} {row['planner']}: {row['verdict']}{tail}"
+            f"[{self.counts.done}/{self.total} {elapsed:6.1f}s] {row.cage} s={self.lengths(row.separation)} "
+            f"trial {row.trial} {row.planner}: {row.verdict.value}{tail}"
         )
 
     def note(self, text: str) -> None:

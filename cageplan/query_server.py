@@ -4,9 +4,9 @@ A dask worker runs its tasks in a daemonic process, which multiprocessing
 forbids to have children, so the local runner's fork server cannot run
 there. This server is started with :func:`subprocess.Popen` instead
 (``python -m cageplan.query_server``, see :class:`cageplan.cluster.QueryHelper`).
-It imports the heavy modules once (:data:`cageplan.runner.PRELOAD`), then, for
+It imports the heavy modules once (:data:`cageplan.jobs.PRELOAD`), then, for
 each job read from its stdin, forks a child that runs
-:func:`cageplan.runner.execute` and sends the row back. OMPL's RNG can only
+:func:`cageplan.jobs.execute` and sends the row back. OMPL's RNG can only
 be seeded before it first samples, so a fresh child per query is what makes
 a cluster's rows equal a local run's, at the cost of a fork instead of an
 interpreter start (about 1 s of imports).
@@ -81,7 +81,7 @@ def read_frame(fd: int) -> bytes | None:
 def _run_child(payload: bytes, result_fd: int) -> None:
     """In the forked child: run the job, write the reply, exit without teardown."""
     try:
-        from cageplan.runner import execute
+        from cageplan.jobs import execute
 
         job = pickle.loads(payload)
         reply = pickle.dumps(("ok", execute(job)), protocol=pickle.HIGHEST_PROTOCOL)
@@ -179,7 +179,7 @@ def serve() -> None:
     # worker decides what stops, and this server follows its stdin.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     parent = os.getppid()
-    from cageplan.runner import PRELOAD
+    from cageplan.jobs import PRELOAD
 
     for name in PRELOAD:
         __import__(name)

@@ -13,121 +13,18 @@ import logging
 import math
 import multiprocessing
 import os
-import sys
-from dataclasses import dataclass
 from pathlib import Path
 
 from .checkpoint import ROWS_FILE, Checkpoint, key_of, read_rows, row_key  # noqa: F401  (re-exported)
 from .cluster import ClusterPool
 from .errors import ConfigError
+from .jobs import PRELOAD, QueryJob, _execute_in_worker, execute, jobs_for  # noqa: F401  (re-exported)
 from .limits import DEFAULT_LIMITS
 from .progress import NORMAL, BatchProgress
-from .query import QuerySettings, Verdict, run_query
+from .rows import QueryRow
 from .search import make_search, separation_verdict, summarize
-from .soft import has_soft_parts, soft_hold
 
 log = logging.getLogger(__name__)
-
-
-@dataclass(frozen=True)
-class QueryJob:
-    """One query to run: everything a worker needs, picklable.
-
-    Attributes
-    ----------
-    cage, object : str
-    separation : float
-    trial, seed : int
-    config_hash : str
-    scene : Scene
-    settings : QuerySettings
-    """
-
-    cage: str
-    object: str
-    separation: float
-    trial: int
-    seed: int
-    config_hash: str
-    scene: object
-    settings: QuerySettings
-
-    @property
-    def key(self) -> tuple:
-        return row_key(self.cage, self.separation, self.trial, self.seed, self.config_hash)
-
-
-def jobs_for(cage, separation: float) -> list[QueryJob]:
-    """The ``trials`` seeded queries of one cage at one separation."""
-    scene = cage.family.scene(separation)
-    jobs = []
-    for trial in range(cage.planner.trials):
-        seed = cage.planner.seed + trial
-        settings = QuerySettings(
-            planner=cage.planner.names[trial % len(cage.planner.names)],
-            time_limit=cage.planner.time_limit,
-            max_checks=cage.planner.checks,
-            seed=seed,
-            resolution=cage.planner.resolution,
-            contact=cage.tolerances.contact,
-            margin=cage.tolerances.margin,
-            clearance_floor=cage.tolerances.clearance_floor,
-            # probes use no randomness: later trials would repeat the first one's
-            probes=cage.planner.probes and trial == 0,
-        )
-        jobs.append(QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings))
-    return jobs
-
-
-def execute(job: QueryJob) -> dict:
-    """Run one job and return its row (runs inside a worker process)."""
-    from .planning import seed_process
-
-    seed_process(job.seed)
-    result = run_query(job.scene, job.settings)
-    hold = None
-    if job.trial == 0 and result.verdict is Verdict.NO_ESCAPE_FOUND and has_soft_parts(job.scene):
-        hold = soft_hold(job.scene, job.settings, job.seed)
-    return {
-        "cage": job.cage,
-        "object": job.object,
-        "separation": job.separation,
-        "trial": job.trial,
-        "seed": job.seed,
-        "planner": result.planner,
-        "verdict": result.verdict.value,
-        "found_by": result.found_by.value if result.found_by is not None else "",
-        "time_s": round(result.time_s, 6),
-        "states_checked": result.states_checked,
-        "plan_time_s": round(result.plan_time_s, 6),
-        "probe_time_s": round(result.probe_time_s, 6),
-        "certify_time_s": round(result.certify_time_s, 6),
-        "attempts": result.attempts,
-        "tunnels_caught": result.tunnels_caught,
-        "resolution": result.resolution,
-        "margin": result.margin,
-        "contact_tolerance": result.contact_tolerance,
-        "min_clearance": None if result.min_clearance != result.min_clearance else result.min_clearance,
-        "path_states": len(result.path),
-        "path_length": result.path_length,
-        # the certified path itself (x, y, z, qw, qx, qy, qz per state), so that a viewer can replay it
-        "path": result.path.tolist() if result.verdict is Verdict.ESCAPED else None,
-        "invalid_pairs": ";".join(result.invalid_pairs),
-        "message": result.message,
-        # thin free space at the start: z in scene units, roll and pitch in degrees (None: planning did not run)
-        "slab": None if result.slab is None else result.slab.row(),
-        "soft_samples": None if hold is None else hold.samples,
-        "soft_loose": None if hold is None else hold.loose,
-        "config_hash": job.config_hash,
-    }
-
-
-def _execute_in_worker(job: QueryJob) -> dict:
-    try:
-        return execute(job)
-    except Exception as exc:  # a crash in one query must not lose the batch
-        log.exception("query failed")
-        raise RuntimeError(f"query {job.cage} s={job.separation} trial={job.trial} failed: {exc}") from None
 
 
 class Runner:
@@ -172,13 +69,13 @@ class Runner:
         self.reused = 0
         self.foreign = 0
 
-    def run(self) -> tuple[list, list[dict]]:
+    def run(self) -> tuple[list, list[QueryRow]]:
         """Run the batch.
 
         Returns
         -------
         summaries : list of CageSummary
-        rows : list of dict
+        rows : list of QueryRow
         """
         check_query_budget(self.config, self.max_queries)
         checkpoint = Checkpoint(
@@ -193,10 +90,10 @@ class Runner:
                 log.info("resuming: %d finished queries found in %s", len(checkpoint.done), checkpoint.path)
             return self._run(checkpoint)
 
-    def _run(self, checkpoint: Checkpoint) -> tuple[list, list[dict]]:
+    def _run(self, checkpoint: Checkpoint) -> tuple[list, list[QueryRow]]:
         searches = {cage.name: make_search(cage) for cage in self.config.cages}
         cages = {cage.name: cage for cage in self.config.cages}
-        collected: dict[str, list[dict]] = {name: [] for name in cages}
+        collected: dict[str, list[QueryRow]] = {name: [] for name in cages}
         progress = BatchProgress(
             self.progress_stream,
             self.config.lengths,
@@ -211,7 +108,7 @@ class Runner:
         order = {cage.name: i for i, cage in enumerate(self.config.cages)}
         rows = sorted(
             (row for name in cages for row in collected[name]),
-            key=lambda r: (order[r["cage"]], float(r["separation"]), int(r["trial"])),
+            key=lambda r: (order[r.cage], r.separation, r.trial),
         )
         summaries = [summarize(cage, self.config.units, collected[cage.name]) for cage in self.config.cages]
         return summaries, rows
@@ -230,7 +127,7 @@ class Runner:
                 ]
                 if not jobs:
                     break
-                batch: dict[tuple, dict] = {}
+                batch: dict[tuple, QueryRow] = {}
                 todo = []
                 for job in jobs:
                     if job.key in done:
@@ -241,20 +138,16 @@ class Runner:
                         todo.append(job)
                 for row in pool.map_unordered(todo):
                     checkpoint.append(row)
-                    batch[key_of(row)] = row
+                    batch[row.key] = row
                     progress.update(row)
                 for job in jobs:
                     collected[job.cage].append(batch[job.key])
                 by_cage: dict[tuple, list] = {}
                 for job in jobs:
-                    by_cage.setdefault((job.cage, job.separation), []).append(Verdict(batch[job.key]["verdict"]))
+                    by_cage.setdefault((job.cage, job.separation), []).append(batch[job.key].verdict)
                 for (name, separation), verdicts in by_cage.items():
                     searches[name].record(separation, separation_verdict(verdicts))
         progress.set_total(progress.counts.done)
-
-
-#: Modules the fork server imports once, so that each forked query starts warm.
-PRELOAD = ["cageplan.runner", "cageplan.planning", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"]
 
 
 def _quiet_worker() -> None:
@@ -322,16 +215,3 @@ def check_query_budget(config, max_queries: int) -> None:
 
 def default_workers() -> int:
     return max(1, min(os.cpu_count() or 1, 2))
-
-
-def python_environment() -> dict:
-    """Versions of the packages that determine results, for provenance."""
-    from importlib import metadata
-
-    versions = {"python": sys.version.split()[0]}
-    for package in ("cageplan", "ompl", "python-fcl", "trimesh", "numpy", "coacd", "pyyaml", "matplotlib"):
-        try:
-            versions[package] = metadata.version(package)
-        except metadata.PackageNotFoundError:
-            versions[package] = None
-    return versions

@@ -172,12 +172,12 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     ----------
     cage : CageSpec
     units : str
-    rows : list of dict
-        Query rows (see :mod:`cageplan.runner`) of this cage.
+    rows : list of QueryRow
+        This cage's query rows.
     """
     by_separation: dict[float, list[Verdict]] = {}
     for row in rows:
-        by_separation.setdefault(float(row["separation"]), []).append(Verdict(row["verdict"]))
+        by_separation.setdefault(row.separation, []).append(row.verdict)
     verdicts = {s: separation_verdict(v) for s, v in sorted(by_separation.items())}
     escaped = [s for s, v in verdicts.items() if v is Verdict.ESCAPED]
     escape_min = min(escaped) if escaped else None
@@ -186,15 +186,11 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     monotone = not any(
         v is Verdict.NO_ESCAPE_FOUND and escape_min is not None and s > escape_min for s, v in verdicts.items()
     )
-    margins = [float(r["margin"]) for r in rows if r.get("margin") is not None]
-    contacts = [float(r["contact_tolerance"]) for r in rows if r.get("contact_tolerance") is not None]
-    resolutions = [float(r["resolution"]) for r in rows if r.get("resolution") is not None]
-    held = {float(r["separation"]) for r in rows if r.get("soft_samples") and r.get("soft_loose") == 0}
-    holds = {
-        float(r["separation"]): (int(r["soft_loose"]), int(r["soft_samples"]))
-        for r in rows
-        if r.get("soft_samples") is not None
-    }
+    margins = [float(r.margin) for r in rows if r.margin is not None]
+    contacts = [float(r.contact_tolerance) for r in rows if r.contact_tolerance is not None]
+    resolutions = [float(r.resolution) for r in rows if r.resolution is not None]
+    held = {r.separation for r in rows if r.soft_samples and r.soft_loose == 0}
+    holds = {r.separation: (int(r.soft_loose), int(r.soft_samples)) for r in rows if r.soft_samples is not None}
     grasped = [s for s in caged if s in held]
     grasp_max = max(grasped) if grasped else None
     return CageSummary(
@@ -206,7 +202,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         caged_max=caged_max,
         escape_min=escape_min,
         queries=len(rows),
-        time_s=float(sum(float(r["time_s"]) for r in rows)),
+        time_s=float(sum(r.time_s for r in rows)),
         monotone=monotone,
         search=cage.search,
         verdicts=verdicts,

@@ -36,8 +36,8 @@ if __name__ == "__main__":  # queries run in fresh processes: a script that star
     print("s = 25 mm:", cageplan.escape(config.cages[0].family.scene(0.025)).verdict.value)
     summary = (batch := cageplan.verify(config, workers=2)).summary("ball-pins")
     print(f"caged up to {summary.caged_max * 1e3:.2f} mm, certified escape from {summary.escape_min * 1e3:.2f} mm")
-    rows = sorted(batch.rows, key=lambda r: r["separation"])
-    plt.plot([r["separation"] * 1e3 for r in rows], [r["verdict"] == "escaped" for r in rows], "o")
+    rows = sorted(batch.rows, key=lambda r: r.separation)
+    plt.plot([r.separation * 1e3 for r in rows], [r.verdict is cageplan.Verdict.ESCAPED for r in rows], "o")
     (
         plt.xlabel("pin separation s (mm)"),
         plt.ylabel("escaped"),

@@ -2,6 +2,7 @@
 
 import json
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -266,7 +267,8 @@ def test_missing_summary_verifies_the_cage_inline(tmp_path):
 
     (tmp_path / "cages.yaml").write_text(CUSTOM)
     config = load_config(tmp_path / "cages.yaml")
-    settings = {"summary": tmp_path / "missing.json", "cage_config": tmp_path / "cages.yaml"}
+    # _caged_max reads only these two of the plan's settings
+    settings = SimpleNamespace(summary=tmp_path / "missing.json", cage_config=tmp_path / "cages.yaml")
     with pytest.raises(PlanningFailure) as error:  # two balls never cage a sphere: verified inline, and refused
         _caged_max(settings, config.cages[0], config)
     assert (

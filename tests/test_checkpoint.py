@@ -63,7 +63,7 @@ def test_resume_after_the_mesh_file_changed_reruns_instead_of_reusing(tmp_path, 
     path = ball_config(tmp_path, radius=0.02)
     out = tmp_path / "out"
     assert main(["verify", str(path), "--out", str(out), "--no-plots"]) == 0
-    assert [r["verdict"] for r in read_rows(out / "queries.jsonl")] == ["no_escape_found"]
+    assert [r.verdict.value for r in read_rows(out / "queries.jsonl")] == ["no_escape_found"]
     first_hash = load_config(path).cages[0].config_hash
     write_ball(tmp_path / "ball.stl", 0.015)  # same YAML text, other bytes behind it
     assert load_config(path).cages[0].config_hash != first_hash
@@ -124,14 +124,14 @@ def test_resume_repairs_a_damaged_checkpoint_before_appending(tmp_path, caplog, 
     rows = read_rows(out / "queries.jsonl")
     assert len(rows) == 2
     # keep the first row, then a damaged line where the second row was (a crash mid-write, or a hand edit)
-    (out / "queries.jsonl").write_text(json.dumps(rows[0]) + "\n" + fragment)
+    (out / "queries.jsonl").write_text(json.dumps(rows[0].to_dict()) + "\n" + fragment)
     _, resumed = Runner(config, out, resume=True).run()
     assert f"dropped {reason}" in caplog.text
     contents = read_checkpoint(out / "queries.jsonl")
     assert contents.dropped == []  # rewritten cleanly: the re-run row is not glued onto the fragment
     assert [r["separation"] for r in contents.rows] == [0.034, 0.05]
-    assert contents.rows[0] == rows[0]
-    assert [r["verdict"] for r in resumed] == ["no_escape_found", "escaped"]
+    assert contents.rows[0] == rows[0].to_dict()
+    assert [r.verdict.value for r in resumed] == ["no_escape_found", "escaped"]
 
 
 def test_a_row_with_an_unknown_verdict_is_dropped(tmp_path):
@@ -231,6 +231,6 @@ def test_sigterm_stops_the_workers_keeps_the_rows_and_resume_completes(tmp_path)
     resumed = subprocess.run(command + ["--resume"], capture_output=True, text=True, env=env, timeout=300)
     assert resumed.returncode == 0, resumed.stderr
     rows = read_rows(rows_file)
-    assert sorted(r["separation"] for r in rows) == sorted(float(v) for v in values.split(", "))
+    assert sorted(r.separation for r in rows) == sorted(float(v) for v in values.split(", "))
     assert rows[: len(kept)] == kept
     assert f"({len(kept)} resumed)" in resumed.stdout

@@ -126,7 +126,7 @@ def test_bisection_brackets_the_tube_diameter(write_config, tmp_path):
 def comparable(rows):
     """Everything but timings; a run's budget-limited counts too when no escape was found."""
     keep = []
-    for row in rows:
+    for row in (r.to_dict() for r in rows):
         item = {k: row[k] for k in ("cage", "separation", "trial", "seed", "planner", "verdict", "found_by")}
         if row["verdict"] == "escaped":
             item.update(states_checked=row["states_checked"], path_length=round(row["path_length"], 12))
@@ -139,7 +139,7 @@ def test_same_config_and_seed_give_the_same_rows(write_config, tmp_path):
     _, first = Runner(config, tmp_path / "a", workers=2).run()
     _, second = Runner(config, tmp_path / "b", workers=1).run()
     assert comparable(first) == comparable(second)
-    assert any(row["verdict"] == "escaped" for row in first)
+    assert any(row.verdict.value == "escaped" for row in first)
 
 
 def cli(*args, **kwargs):
@@ -170,7 +170,7 @@ def test_resume_after_a_kill_loses_nothing_and_redoes_nothing(write_config, tmp_
     stdout, stderr = resumed.communicate(timeout=300)
     assert resumed.returncode == 0, stderr
     after = read_rows(rows_file)
-    keys = [(r["separation"], r["trial"]) for r in after]
+    keys = [(r.separation, r.trial) for r in after]
     assert len(keys) == 10 and len(set(keys)) == 10  # nothing lost, nothing done twice
     assert after[: len(before)] == before  # finished rows kept as they were
     assert f"({len(before)} resumed)" in stdout

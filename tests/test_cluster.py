@@ -277,12 +277,12 @@ def batch(tmp_path_factory):
     path = tmp_path_factory.mktemp("batch") / "ring.yaml"
     path.write_text(BATCH)
     _, rows = Runner(load_config(path), path.parent / "local", workers=2).run()
-    assert [row["verdict"] for row in rows] == ["no_escape_found"] * 6 + ["escaped"] * 2
+    assert [row.verdict.value for row in rows] == ["no_escape_found"] * 6 + ["escaped"] * 2
     return path, rows
 
 
 def in_order(rows):
-    return sorted(rows, key=lambda row: (float(row["separation"]), int(row["trial"])))
+    return sorted(rows, key=lambda row: (row.separation, row.trial))
 
 
 def wait_for(condition, timeout: float, what: str, process: subprocess.Popen) -> None:
@@ -329,7 +329,7 @@ def test_losing_a_worker_mid_batch_reruns_its_queries_on_the_other(batch, start_
         stderr,
     ), stderr
     rows = read_rows(out / "queries.jsonl")
-    keys = [(row["separation"], row["trial"]) for row in rows]
+    keys = [(row.separation, row.trial) for row in rows]
     assert len(keys) == QUERIES and len(set(keys)) == QUERIES  # nothing lost, nothing twice
     assert comparable(in_order(rows)) == comparable(local)
 
@@ -359,7 +359,7 @@ def test_losing_the_scheduler_stops_the_batch_and_resume_finishes_it_locally(
     stdout, stderr = resumed.communicate(timeout=120)
     assert resumed.returncode == 0, stderr
     after = read_rows(rows_file)
-    keys = [(row["separation"], row["trial"]) for row in after]
+    keys = [(row.separation, row.trial) for row in after]
     assert len(keys) == QUERIES and len(set(keys)) == QUERIES
     assert after[: len(before)] == before  # the cluster's rows kept as they were
     assert comparable(in_order(after)) == comparable(local)

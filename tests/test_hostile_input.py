@@ -222,7 +222,6 @@ def test_an_object_placed_far_from_its_cage_escapes_with_no_motion_and_a_bounded
     assert result.message.startswith("the start is already outside the cage: 1e+06 from the effectors' centre")
 
 
-
 def test_a_start_resting_on_weakly_eroded_blades_can_still_escape():
     # The parametric closed scissors' blades are so sharp that their sound erosion lifts the resting mesh only
     # 0.05 delta off the table, just under the default clearance floor: every path would fail at its first state
@@ -232,7 +231,9 @@ def test_a_start_resting_on_weakly_eroded_blades_can_still_escape():
     from cageplan.config import load_config
     from cageplan.query import QuerySettings, Verdict, run_query
 
-    cage = next(c for c in load_config(REPO / "examples" / "scissors.yaml").cages if c.name == "parametric-closed-2-fingers")
+    cage = next(
+        c for c in load_config(REPO / "examples" / "scissors.yaml").cages if c.name == "parametric-closed-2-fingers"
+    )
     settings = QuerySettings(planner="RRT", time_limit=5.0, max_checks=20000, probes=True)
     result = run_query(cage.family.scene(0.008), settings)
     assert result.verdict is Verdict.ESCAPED, result.message

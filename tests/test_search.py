@@ -5,6 +5,7 @@ from types import SimpleNamespace
 import pytest
 
 from cageplan.query import Verdict
+from cageplan.rows import QueryRow
 from cageplan.search import BisectSearch, SweepSearch, separation_verdict, summarize
 
 
@@ -16,16 +17,12 @@ def fake_cage(search="sweep"):
 
 def rows_for(verdicts: dict):
     return [
-        {
-            "separation": s,
-            "verdict": v.value,
-            "time_s": 0.5,
-            "margin": 1e-5,
-            "contact_tolerance": 2e-5,
-            "resolution": 1e-3,
-        }
+        QueryRow(
+            cage="c", object="o", separation=s, trial=k, seed=1 + k, planner="RRT", verdict=v,
+            time_s=0.5, margin=1e-5, contact_tolerance=2e-5, resolution=1e-3,
+        )  # fmt: skip
         for s, vs in verdicts.items()
-        for v in vs
+        for k, v in enumerate(vs)
     ]
 
 

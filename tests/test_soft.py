@@ -70,7 +70,7 @@ def test_grasp_max_is_the_largest_caged_separation_where_the_ball_is_held(write_
     assert summary.grasp_max == 26.0  # at 28 and 30 the rigid pins still cage the ball, but it sits loose
     assert summary.soft_holds[26.0][0] == 0 and summary.soft_holds[28.0][0] > 0
     assert summary.row()["grasp_max"] == 26.0
-    assert [row["soft_samples"] is None for row in rows] == [False, False, False, True]  # no hold check once escaped
+    assert [row.soft_samples is None for row in rows] == [False, False, False, True]  # no hold check once escaped
 
 
 def test_a_soft_cage_needs_a_soft_layer(write_config):

@@ -64,13 +64,64 @@ class Phase:
     notes: dict = field(default_factory=dict)
 
 
-def load_plans(path: Path) -> list[dict]:
-    """Validate a plan file: one plan, or ``plans: [...]`` whose entries override the top-level keys."""
+@dataclass(frozen=True)
+class PlanSettings:
+    """One validated plan (a plan file's keys).
+
+    Attributes
+    ----------
+    path : Path
+        The plan file.
+    robot : Path
+        The URDF.
+    base : (4, 4) float
+        The robot base's world pose.
+    cage_config, cage_name : Path, str
+        The verified cage.
+    summary : Path
+        The ``summary.json`` whose ``caged_max`` the squeeze keeps (``cage.summary``, or
+        ``<results_root>/<cage config stem>/summary.json``).
+    margin, approach_height, standoff : float
+        Squeeze margin below ``caged_max``, approach height above the cage, standoff distance.
+    time_limit : float
+        Seconds of joint-space planning per phase.
+    squeeze_steps, ik_restarts : int
+    initial : list of float
+        The arm's initial joint values.
+    effector_links : list of str
+    """
+
+    path: Path
+    robot: Path
+    base: np.ndarray
+    cage_config: Path
+    cage_name: str
+    summary: Path
+    margin: float
+    approach_height: float
+    time_limit: float
+    squeeze_steps: int
+    standoff: float
+    ik_restarts: int
+    initial: list
+    effector_links: list
+
+
+def load_plans(path: Path, results_root: Path) -> list[PlanSettings]:
+    """Validate a plan file: one plan, or ``plans: [...]`` whose entries override the top-level keys.
+
+    Parameters
+    ----------
+    path : Path
+    results_root : Path
+        Where ``verify`` wrote its results folders: a plan without ``cage.summary``
+        reads ``<results_root>/<cage config stem>/summary.json``.
+    """
     from ..schema import read_yaml
 
     raw = read_yaml(path)
     if "plans" not in raw:
-        return [load_plan(path, raw)]
+        return [load_plan(path, raw, results_root)]
     entries = raw["plans"]
     if not isinstance(entries, list) or not entries:
         raise ConfigError([f"plans: must be a non-empty list of plans, got {entries!r}"], source=str(path))
@@ -78,7 +129,7 @@ def load_plans(path: Path) -> list[dict]:
     plans, problems = [], []
     for index, entry in enumerate(entries):
         try:
-            plans.append(load_plan(path, {**defaults, **(entry if isinstance(entry, dict) else {})}))
+            plans.append(load_plan(path, {**defaults, **(entry if isinstance(entry, dict) else {})}, results_root))
         except ConfigError as exc:
             problems += [f"plans[{index}].{p}" for p in exc.problems]
     if problems:
@@ -86,8 +137,8 @@ def load_plans(path: Path) -> list[dict]:
     return plans
 
 
-def load_plan(path: Path, raw: dict) -> dict:
-    """Validate one plan's keys; returns the parsed settings dict (raises ConfigError)."""
+def load_plan(path: Path, raw: dict, results_root: Path) -> PlanSettings:
+    """Validate one plan's keys (raises ConfigError listing every problem)."""
     from ..schema import Problems, parse_pose
 
     problems = Problems(path.parent.resolve())
@@ -103,7 +154,8 @@ def load_plan(path: Path, raw: dict) -> dict:
         settings["cage_config"] = (problems.base_dir / str(cage["config"])).resolve()
         settings["cage_name"] = str(cage.get("name"))
         summary = cage.get("summary")
-        settings["summary"] = (problems.base_dir / str(summary)).resolve() if summary else None
+        default = Path(results_root) / settings["cage_config"].stem / "summary.json"
+        settings["summary"] = (problems.base_dir / str(summary)).resolve() if summary else default
     settings["margin"] = problems.number("margin", raw.get("margin", 0.001), positive=True)
     settings["approach_height"] = problems.number("approach_height", raw.get("approach_height", 0.05), positive=True)
     settings["time_limit"] = problems.number("time_limit", raw.get("time_limit", 2.0), positive=True)
@@ -124,12 +176,12 @@ def load_plan(path: Path, raw: dict) -> dict:
     settings["effector_links"] = links
     if problems.items:
         raise ConfigError(problems.items, source=str(path))
-    return settings
+    return PlanSettings(**settings)
 
 
 def _caged_max(settings, cage, config=None) -> float:
     """``caged_max`` of the cage: from its ``summary.json``, or verified inline when there is none."""
-    summary = settings["summary"] or Path("results") / settings["cage_config"].stem / "summary.json"
+    summary = settings.summary
     if Path(summary).is_file():
         value = _summary_caged_max(Path(summary), cage.name)
         source = str(summary)
@@ -170,49 +222,46 @@ def _summary_caged_max(path: Path, cage_name: str):
     return value
 
 
-def run_plan(path: Path, out_dir: Path, stdout) -> int:
+def run_plan(path: Path, out_dir: Path, stdout, results_root: Path) -> int:
     """Plan every plan of a file; one plan writes into ``out_dir``, several into ``out_dir/<cage>/``."""
-    plans = load_plans(Path(path))
+    plans = load_plans(Path(path), Path(results_root))
     for settings in plans:
-        run_one(settings, Path(out_dir) / settings["cage_name"] if len(plans) > 1 else Path(out_dir), stdout)
+        run_one(settings, Path(out_dir) / settings.cage_name if len(plans) > 1 else Path(out_dir), stdout)
     return 0
 
 
-def run_one(settings: dict, out_dir: Path, stdout) -> None:
+def run_one(settings: PlanSettings, out_dir: Path, stdout) -> None:
     """Plan one cage and write ``trajectory.csv``, ``trajectory.json`` and ``plan_summary.json``."""
     from ..config import load_config
 
-    path = settings["path"]
+    path = settings.path
     began = time.perf_counter()
-    config = load_config(settings["cage_config"])
+    config = load_config(settings.cage_config)
     cages = {c.name: c for c in config.cages}
-    if settings["cage_name"] not in cages:
+    if settings.cage_name not in cages:
         raise ConfigError(
-            [
-                f"cage.name: no cage {settings['cage_name']!r} in {settings['cage_config'].name}; cages: "
-                f"{', '.join(cages)}"
-            ],
+            [f"cage.name: no cage {settings.cage_name!r} in {settings.cage_config.name}; cages: {', '.join(cages)}"],
             source=str(path),
         )
-    cage = cages[settings["cage_name"]]
-    robot = load_robot(settings["robot"], base=settings["base"])
-    for link in settings["effector_links"]:
+    cage = cages[settings.cage_name]
+    robot = load_robot(settings.robot, base=settings.base)
+    for link in settings.effector_links:
         if link not in robot.links:
             raise ConfigError(
                 [f"effector_links: robot {robot.name!r} has no link {link!r}; links: {', '.join(robot.links)}"],
                 source=str(path),
             )
-    initial = np.asarray(settings["initial"], dtype=np.float64) if settings["initial"] is not None else None
+    initial = np.asarray(settings.initial, dtype=np.float64) if settings.initial is not None else None
     if initial is None or initial.shape != (robot.dof,):
         raise ConfigError(
             [
                 f"initial: must be a list of {robot.dof} joint values ({', '.join(robot.actuated)}), got "
-                f"{settings['initial']!r}"
+                f"{settings.initial!r}"
             ],
             source=str(path),
         )
     caged_max = _caged_max(settings, cage, config)
-    s_pre = caged_max - settings["margin"]
+    s_pre = caged_max - settings.margin
     planner = {"ring": RingPlan, "four-pin": FourPinPlan}.get(cage.type, EffectorTrackingPlan)
     phases, notes = planner(robot, cage, settings, s_pre, caged_max).run(initial)
     trajectory = time_parameterize(robot, np.vstack([p.waypoints for p in phases]))
@@ -224,7 +273,7 @@ def run_one(settings: dict, out_dir: Path, stdout) -> None:
         notes
         | {
             "cage": {
-                "config": os.path.relpath(settings["cage_config"]),
+                "config": os.path.relpath(settings.cage_config),
                 "name": cage.name,
                 "type": cage.type,
                 "caged_max": caged_max,
@@ -293,15 +342,15 @@ class _DownwardGripperPlan(_Plan):
                 "palm", pose_matrix([centre_xy[0], centre_xy[1], self.family.table_top + height + tip_offset], rotation)
             )
 
-        above = tip_height + self.settings["approach_height"]
+        above = tip_height + self.settings.approach_height
         ik_above, ik_seconds = self.solve(
             [palm_target(above)],
             q,
             active=arm,
             label="approach pose above the object",
-            restarts=self.settings["ik_restarts"],
+            restarts=self.settings.ik_restarts,
         )
-        path = plan_joint_path(self.world, q, ik_above.q, self.settings["time_limit"])
+        path = plan_joint_path(self.world, q, ik_above.q, self.settings.time_limit)
         insertion, tracking_s, q_insert = [ik_above.q], 0.0, ik_above.q
         for height in np.linspace(above, tip_height, 11)[1:]:
             result, seconds = self.solve(
@@ -372,7 +421,7 @@ class RingPlan(_DownwardGripperPlan):
     """Approach from above the handle midpoint, insert the fingers, close them."""
 
     def run(self, initial):
-        links = self.settings["effector_links"]
+        links = self.settings.effector_links
         fingers = [finger.xy for finger in self.family.fingers]
         if len(fingers) != 2 or len(links) != 2:
             raise PlanningFailure("ring plans need a two-finger cage and two effector links (left, right fingertips)")
@@ -392,7 +441,7 @@ class RingPlan(_DownwardGripperPlan):
         )
         finger_links = [robot.chain(link)[-1].parent if not robot.collisions.get(link) else link for link in links]
         lower = robot.limits()[0][robot.index(finger_joints[0])]
-        half_spreads = np.linspace(0.5 * spread, lower, self.settings["squeeze_steps"])
+        half_spreads = np.linspace(0.5 * spread, lower, self.settings.squeeze_steps)
         squeeze, squeeze_s, contact, values = self.close(
             insertion[-1], [(n, 1.0) for n in finger_joints], half_spreads, finger_links
         )
@@ -427,7 +476,7 @@ class FourPinPlan(_DownwardGripperPlan):
             q, self.family.centre, rotation, tip_offset, 0.0005, arm
         )
         lower = max(robot.limits()[0][robot.index(j.name)] for j in pins)
-        openings = np.linspace(0.5 * self.s_pre, lower, self.settings["squeeze_steps"])
+        openings = np.linspace(0.5 * self.s_pre, lower, self.settings.squeeze_steps)
         squeeze, squeeze_s, contact, values = self.close(
             insertion[-1], [(j.name, 1.0) for j in pins], openings, [j.child for j in pins]
         )
@@ -450,13 +499,13 @@ class EffectorTrackingPlan(_Plan):
 
     def targets(self, separation):
         bodies = self.family.effectors_at(separation)
-        links = self.settings["effector_links"]
+        links = self.settings.effector_links
         offsets = getattr(self.family, "effector_shapes", None)
         targets = []
         for k, link in enumerate(links):
             if offsets:
                 frame = bodies[k].pose @ np.linalg.inv(offsets[k][2])
-                pose = frame @ pose_matrix([0.0, 0.0, -self.settings["standoff"]])
+                pose = frame @ pose_matrix([0.0, 0.0, -self.settings.standoff])
             else:
                 pose = bodies[k].pose
             targets.append(IKTarget(link, pose, orientation=False))
@@ -470,7 +519,7 @@ class EffectorTrackingPlan(_Plan):
         from ..world import CollisionWorld
 
         pose = self.family.object.pose
-        for separation in np.linspace(self.s_pre, 0.0, 4 * self.settings["squeeze_steps"] + 1):
+        for separation in np.linspace(self.s_pre, 0.0, 4 * self.settings.squeeze_steps + 1):
             world = CollisionWorld(self.family.scene(separation))
             if world.clearance(pose[:3, 3], matrix_to_quat(pose[:3, :3])) <= 1e-4:
                 return float(separation)
@@ -480,9 +529,9 @@ class EffectorTrackingPlan(_Plan):
 
     def run(self, initial):
         count = len(self.family.effectors_at(self.s_pre))
-        if len(self.settings["effector_links"]) > count:
+        if len(self.settings.effector_links) > count:
             raise PlanningFailure(
-                f"{len(self.settings['effector_links'])} effector links for a cage with {count} effectors"
+                f"{len(self.settings.effector_links)} effector links for a cage with {count} effectors"
             )
         contact = self.contact_separation()
         if self.s_pre < contact:
@@ -490,9 +539,9 @@ class EffectorTrackingPlan(_Plan):
                 f"s_pre = caged_max - margin = {self.s_pre:.6g} is below the contact separation "
                 f"{contact:.6g}: the verified caging range is narrower than the margin"
             )
-        pre, pre_s = self.solve(self.targets(self.s_pre), initial, restarts=self.settings["ik_restarts"])
-        path = plan_joint_path(self.world, initial, pre.q, self.settings["time_limit"])
-        separations = np.linspace(self.s_pre, contact, self.settings["squeeze_steps"])
+        pre, pre_s = self.solve(self.targets(self.s_pre), initial, restarts=self.settings.ik_restarts)
+        path = plan_joint_path(self.world, initial, pre.q, self.settings.time_limit)
+        separations = np.linspace(self.s_pre, contact, self.settings.squeeze_steps)
         squeeze, tracking_s, q = [], 0.0, pre.q
         for separation in separations[1:]:
             result, seconds = self.solve(self.targets(separation), q, label=f"squeeze at s = {separation:.4g}")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import logging
 import platform
+import sys
 import time
 from pathlib import Path
 
@@ -39,9 +40,20 @@ def resolved_config(config) -> dict:
     }
 
 
-def provenance(config, started: float, workers: int, resumed: int = 0) -> dict:
-    from ..runner import python_environment
+def python_environment() -> dict:
+    """Versions of the packages that determine results, for provenance."""
+    from importlib import metadata
 
+    versions = {"python": sys.version.split()[0]}
+    for package in ("cageplan", "ompl", "python-fcl", "trimesh", "numpy", "coacd", "pyyaml", "matplotlib"):
+        try:
+            versions[package] = metadata.version(package)
+        except metadata.PackageNotFoundError:
+            versions[package] = None
+    return versions
+
+
+def provenance(config, started: float, workers: int, resumed: int = 0) -> dict:
     return {
         "config": config.path.name,
         "config_hashes": {cage.name: cage.config_hash for cage in config.cages},
@@ -69,14 +81,15 @@ def write_outputs(
     plot_paths: dict[str, list[str]] = {}
     overview = None
     if plots:
-        families = {cage.name: cage.family for cage in config.cages}
+        cages = {cage.name: cage for cage in config.cages}
         for summary in summaries:
-            cage_rows = [r for r in rows if r["cage"] == summary.cage]
+            cage_rows = [r for r in rows if r.cage == summary.cage]
             relative = Path("plots") / f"{summary.cage}.png"
             plot_cage(summary, cage_rows, out_dir / relative)
             plot_paths[summary.cage] = [relative.as_posix()]
             setup = Path("plots") / f"{summary.cage}-setup.png"
-            if setup_plot(families[summary.cage], out_dir / setup) is not None:
+            cage = cages[summary.cage]
+            if setup_plot(cage.type, cage.family, out_dir / setup) is not None:
                 plot_paths[summary.cage].append(setup.as_posix())
         if len(summaries) > 1:
             overview = (Path("plots") / "overview.png").as_posix()

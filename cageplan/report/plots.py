@@ -15,7 +15,7 @@ VERDICT_STYLE = {
 }
 
 
-def plot_cage(summary, rows: list[dict], path: Path) -> Path:
+def plot_cage(summary, rows: list, path: Path) -> Path:
     """Write a PNG: query time per trial against separation, coloured by verdict.
 
     Escaped points show the time to a certified escape; the others show the
@@ -28,7 +28,7 @@ def plot_cage(summary, rows: list[dict], path: Path) -> Path:
 
     figure, axes = plt.subplots(figsize=(6.4, 3.6), dpi=110)
     for verdict, (color, marker) in VERDICT_STYLE.items():
-        points = [(float(r["separation"]), float(r["time_s"])) for r in rows if r["verdict"] == verdict]
+        points = [(r.separation, r.time_s) for r in rows if r.verdict.value == verdict]
         if points:
             xs, ys = zip(*points)
             axes.scatter(xs, ys, c=color, marker=marker, label=verdict.replace("_", " "), zorder=3)

@@ -7,13 +7,10 @@ from pathlib import Path
 import numpy as np
 
 
-def setup_plot(family, path: Path) -> Path | None:
-    """Write the set-up figure of a cage family, if its type has one."""
-    from ..cages.ring import RingFamily
-
-    if isinstance(family, RingFamily):
-        return plot_ring_setup(family, path)
-    return None
+def setup_plot(cage_type: str, family, path: Path) -> Path | None:
+    """Write the set-up figure of a cage family, if its type has one (:data:`SETUP_PLOTS`)."""
+    plot = SETUP_PLOTS.get(cage_type)
+    return None if plot is None else plot(family, path)
 
 
 def plot_ring_setup(family, path: Path) -> Path:
@@ -54,3 +51,7 @@ def plot_ring_setup(family, path: Path) -> Path:
     figure.savefig(path)
     plt.close(figure)
     return path
+
+
+#: cage ``type:`` -> its set-up figure (types whose set-up is derived from geometry)
+SETUP_PLOTS = {"ring": plot_ring_setup}

@@ -74,12 +74,13 @@ def summary_document(summaries, provenance: dict) -> dict:
 
 
 def write_summary(
-    out_dir: Path, summaries, rows: list[dict], provenance: dict, plots: dict, overview: str | None = None, lengths=None
+    out_dir: Path, summaries, rows: list, provenance: dict, plots: dict, overview: str | None = None, lengths=None
 ) -> None:
     """Write ``queries.csv``, ``summary.csv``, ``summary.json`` and ``summary.md``.
 
     Parameters
     ----------
+    rows : list of QueryRow
     plots : dict
         cage name -> list of plot paths relative to ``out_dir``.
     overview : str or None
@@ -90,7 +91,9 @@ def write_summary(
     out_dir = Path(out_dir)
     # the certified paths stay in queries.jsonl: a list of states is not a CSV cell
     write_csv(
-        out_dir / "queries.csv", [_flat({k: v for k, v in row.items() if k != "path"}) for row in rows], QUERY_COLUMNS
+        out_dir / "queries.csv",
+        [_flat({k: v for k, v in row.to_dict().items() if k != "path"}) for row in rows],
+        QUERY_COLUMNS,
     )
     write_csv(out_dir / "summary.csv", [s.row() for s in summaries])
     (out_dir / "summary.json").write_text(json.dumps(summary_document(summaries, provenance), indent=2) + "\n")

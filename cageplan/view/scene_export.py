@@ -31,6 +31,7 @@ import numpy as np
 from ..checkpoint import ROWS_FILE, read_rows
 from ..errors import ConfigError
 from ..geometry.transforms import matrix_to_quat, pose_matrix, quat_angle, quat_to_matrix
+from ..query import Verdict
 
 log = logging.getLogger(__name__)
 
@@ -102,7 +103,7 @@ class ResultsFolder:
     def cage_rows(self, name: str) -> list[dict]:
         """Rows of cage ``name`` from this run's config (rows of another config hash are left out)."""
         wanted = self.resolved_cage(name).get("config_hash")
-        return [row for row in self.rows if row["cage"] == name and (wanted is None or row["config_hash"] == wanted)]
+        return [row for row in self.rows if row.cage == name and (wanted is None or row.config_hash == wanted)]
 
     def summary_entry(self, name: str) -> dict | None:
         for entry in (self.summary or {}).get("cages") or []:
@@ -234,7 +235,7 @@ def choose_separation(results: ResultsFolder, cage: str, separation: float | Non
             [f"--cage: cage {cage!r} has no rows of this run's config in {results.directory / ROWS_FILE}"],
             source="command line",
         )
-    queried = sorted({float(row["separation"]) for row in rows})
+    queried = sorted({row.separation for row in rows})
     if separation is not None:
         wanted = separation_key(separation)
         for value in queried:
@@ -251,12 +252,12 @@ def choose_separation(results: ResultsFolder, cage: str, separation: float | Non
     if entry is not None:
         escape_min, caged_max = entry.get("escape_min"), entry.get("caged_max")
     else:
-        escaped = [float(r["separation"]) for r in rows if r["verdict"] == "escaped"]
+        escaped = [r.separation for r in rows if r.verdict is Verdict.ESCAPED]
         escape_min = min(escaped) if escaped else None
         caged = [
-            float(r["separation"])
+            r.separation
             for r in rows
-            if r["verdict"] == "no_escape_found" and (escape_min is None or float(r["separation"]) < escape_min)
+            if r.verdict is Verdict.NO_ESCAPE_FOUND and (escape_min is None or r.separation < escape_min)
         ]
         caged_max = max(caged) if caged else None
     if escape_min is not None:
@@ -382,17 +383,15 @@ def cage_view(results: ResultsFolder, config, cage: str | None, separation: floa
             "so the scene drawn may differ from the one certified"
         )
     key = separation_key(value)
-    here = sorted(
-        (r for r in results.cage_rows(cage) if separation_key(r["separation"]) == key), key=lambda r: r["trial"]
-    )
-    verdicts = Counter(r["verdict"] for r in here)
+    here = sorted((r for r in results.cage_rows(cage) if separation_key(r.separation) == key), key=lambda r: r.trial)
+    verdicts = Counter(r.verdict.value for r in here)
     path, row = np.zeros((0, 7)), None
-    escaped = [r for r in here if r["verdict"] == "escaped"]
-    with_path = [r for r in escaped if isinstance(r.get("path"), list) and len(r["path"]) > 0]
+    escaped = [r for r in here if r.verdict is Verdict.ESCAPED]
+    with_path = [r for r in escaped if isinstance(r.path, list) and len(r.path) > 0]
     units = results.units
     if with_path:
         row = with_path[0]
-        path = np.asarray(row["path"], dtype=np.float64).reshape(-1, 7)
+        path = np.asarray(row.path, dtype=np.float64).reshape(-1, 7)
         if len(path) == 1:
             notes.append("the start already lies outside the cage: nothing holds the object, so the path has one state")
     elif escaped:
@@ -583,11 +582,11 @@ def scene_document(view: CageView, smooth: bool = True) -> dict:
     ]
     if view.row is not None:
         row = view.row
-        found = row.get("found_by") or "?"
-        clearance = row.get("min_clearance")
+        found = row.found_by or "?"
+        clearance = row.min_clearance
         lines.append(
-            f"certified escape of trial {row.get('trial')} (found by {found}, planner {row.get('planner')}): "
-            f"{len(view.path)} states, path length {_number(float(row.get('path_length') or 0.0), units)}"
+            f"certified escape of trial {row.trial} (found by {found}, planner {row.planner}): "
+            f"{len(view.path)} states, path length {_number(float(row.path_length or 0.0), units)}"
             + (f", min clearance {_number(float(clearance), units)}" if isinstance(clearance, (int, float)) else "")
         )
     return {

@@ -1,0 +1,122 @@
+"""Queries as jobs: everything a worker needs to run one query, and the function it runs.
+
+The local pool (:mod:`cageplan.runner`), the cluster's query servers
+(:mod:`cageplan.query_server`) and :func:`cageplan.api.escape` all run
+:func:`execute` on a :class:`QueryJob` in a fresh process, which is what makes
+``seed`` reproducible (docs/architecture.md §10).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+from .query import QuerySettings, Verdict, run_query
+from .rows import QueryRow, row_key
+from .soft import has_soft_parts, soft_hold
+
+log = logging.getLogger(__name__)
+
+#: Modules the fork server imports once, so that each forked query starts warm.
+PRELOAD = ["cageplan.jobs", "cageplan.planning", "cageplan.world", "trimesh", "fcl", "ompl.base", "ompl.geometric"]
+
+
+@dataclass(frozen=True)
+class QueryJob:
+    """One query to run: everything a worker needs, picklable.
+
+    Attributes
+    ----------
+    cage, object : str
+    separation : float
+    trial, seed : int
+    config_hash : str
+    scene : Scene
+    settings : QuerySettings
+    """
+
+    cage: str
+    object: str
+    separation: float
+    trial: int
+    seed: int
+    config_hash: str
+    scene: object
+    settings: QuerySettings
+
+    @property
+    def key(self) -> tuple:
+        return row_key(self.cage, self.separation, self.trial, self.seed, self.config_hash)
+
+
+def jobs_for(cage, separation: float) -> list[QueryJob]:
+    """The ``trials`` seeded queries of one cage at one separation."""
+    scene = cage.family.scene(separation)
+    jobs = []
+    for trial in range(cage.planner.trials):
+        seed = cage.planner.seed + trial
+        settings = QuerySettings(
+            planner=cage.planner.names[trial % len(cage.planner.names)],
+            time_limit=cage.planner.time_limit,
+            max_checks=cage.planner.checks,
+            seed=seed,
+            resolution=cage.planner.resolution,
+            contact=cage.tolerances.contact,
+            margin=cage.tolerances.margin,
+            clearance_floor=cage.tolerances.clearance_floor,
+            # probes use no randomness: later trials would repeat the first one's
+            probes=cage.planner.probes and trial == 0,
+        )
+        jobs.append(QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings))
+    return jobs
+
+
+def execute(job: QueryJob) -> QueryRow:
+    """Run one job and return its row (runs inside a worker process)."""
+    from .planning import seed_process
+
+    seed_process(job.seed)
+    result = run_query(job.scene, job.settings)
+    hold = None
+    if job.trial == 0 and result.verdict is Verdict.NO_ESCAPE_FOUND and has_soft_parts(job.scene):
+        hold = soft_hold(job.scene, job.settings, job.seed)
+    return QueryRow(
+        cage=job.cage,
+        object=job.object,
+        separation=job.separation,
+        trial=job.trial,
+        seed=job.seed,
+        planner=result.planner,
+        verdict=result.verdict,
+        found_by=result.found_by.value if result.found_by is not None else "",
+        time_s=round(result.time_s, 6),
+        states_checked=result.states_checked,
+        plan_time_s=round(result.plan_time_s, 6),
+        probe_time_s=round(result.probe_time_s, 6),
+        certify_time_s=round(result.certify_time_s, 6),
+        attempts=result.attempts,
+        tunnels_caught=result.tunnels_caught,
+        resolution=result.resolution,
+        margin=result.margin,
+        contact_tolerance=result.contact_tolerance,
+        min_clearance=None if result.min_clearance != result.min_clearance else result.min_clearance,
+        path_states=len(result.path),
+        path_length=result.path_length,
+        # the certified path itself (x, y, z, qw, qx, qy, qz per state), so that a viewer can replay it
+        path=result.path.tolist() if result.verdict is Verdict.ESCAPED else None,
+        invalid_pairs=";".join(result.invalid_pairs),
+        message=result.message,
+        # thin free space at the start: z in scene units, roll and pitch in degrees (None: planning did not run)
+        slab=None if result.slab is None else result.slab.row(),
+        soft_samples=None if hold is None else hold.samples,
+        soft_loose=None if hold is None else hold.loose,
+        config_hash=job.config_hash,
+    )
+
+
+def _execute_in_worker(job: QueryJob) -> QueryRow:
+    try:
+        return execute(job)
+    except Exception as exc:  # a crash in one query must not lose the batch
+        log.exception("query failed")
+        raise RuntimeError(f"query {job.cage} s={job.separation} trial={job.trial} failed: {exc}") from None
