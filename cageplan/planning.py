@@ -215,10 +215,13 @@ def to_state(si, values, length_scale: float):
     return state
 
 
-def solve(si, pdef, planner: str, time_limit: float, counter: list, max_checks: int | None):
+def solve(
+    si, pdef, planner: str, time_limit: float, counter: list, max_checks: int | None, planner_range: float | None = None
+):
     """Run ``planner`` on a problem definition until an exact solution, the time limit or the check budget.
 
-    Shared by the SE(3) and the planar planners, so both stop the same way.
+    Shared by the SE(3) and the planar planners, so both stop the same way. ``planner_range`` (state-space
+    distance units) sets the extension range of planners that have one (``None``: OMPL's default).
 
     Returns
     -------
@@ -236,6 +239,8 @@ def solve(si, pdef, planner: str, time_limit: float, counter: list, max_checks: 
         objective.setCostThreshold(ob.Cost(1e300))  # stop at the first solution
         pdef.setOptimizationObjective(objective)
     algorithm = make_planner(planner, si)
+    if planner_range is not None and hasattr(algorithm, "setRange"):
+        algorithm.setRange(float(planner_range))
     algorithm.setProblemDefinition(pdef)
     algorithm.setup()
     condition = ob.plannerOrTerminationCondition(

@@ -10,6 +10,13 @@ tried in this order:
     start → start + D·d                           (straight out)
     start → start + t·d1 → start + t·d1 + D·d2    (lift, then slide out)
     start → start turned by θ about a → + D·d     (turn in place, then slide out)
+    start ⟿ turning about the vertical through the object's centre while sliding out by D·d   (screw out)
+    start ⟿ orbit by φ about the vertical through an effector → + D·d   (roll round a pin, then slide out)
+
+The last two turn while they move (⟿: a polyline of states a few degrees
+apart): a flat object between a table and a lid often escapes only by
+turning as it slides between two effectors, which no straight probe does.
+They have their own check budget (``ProbeSettings.max_turn_checks``).
 
 The directions and turn axes are the world axes and the cage's own
 (``Scene.probe_axes``: the pair's normal, the effectors' axes, the ways out
@@ -34,7 +41,7 @@ from typing import Callable
 import numpy as np
 
 from .certify import certify_path, interpolate
-from .geometry.transforms import axis_angle_matrix, matrix_to_quat, quat_to_matrix
+from .geometry.transforms import axis_angle_matrix, matrix_to_quat, quat_angle, quat_to_matrix
 
 log = logging.getLogger(__name__)
 
@@ -44,6 +51,14 @@ SAME_DIRECTION = 0.999
 SLIDE_SPREAD = 0.9
 #: Turns (degrees) tried in place about each axis before a straight slide out.
 TURN_ANGLES = (45.0, -45.0, 90.0, -90.0, 30.0, -30.0, 60.0, -60.0, 15.0, -15.0)
+#: Turns (degrees) of the object about its own vertical axis while it slides out (screw probes).
+SCREW_ANGLES = (45.0, -45.0, 90.0, -90.0, 180.0, -180.0)
+#: Orbits (degrees) about the vertical axis through an effector before a straight slide out.
+ORBIT_ANGLES = (30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 135.0, -135.0)
+#: Largest turn (degrees) between two states of a turning probe's polyline.
+TURN_STEP_DEG = 5.0
+#: The vertical: turning probes turn about it (cages stand on a table whose normal is +z).
+VERTICAL = np.array([0.0, 0.0, 1.0])
 
 
 @dataclass(frozen=True)
@@ -62,6 +77,8 @@ class ProbeSettings:
         Probes that pass the discrete check (and go on to certification) before the search stops.
     max_certify_steps : int
         Clearance evaluations over all certifications of one query.
+    max_turn_checks : int
+        Discrete validity checks of the turning probes (screws and orbits), besides ``max_checks``.
     """
 
     lifts: int = 10
@@ -69,6 +86,7 @@ class ProbeSettings:
     max_checks: int = 40_000
     max_candidates: int = 64
     max_certify_steps: int = 20_000
+    max_turn_checks: int = 20_000
 
 
 @dataclass(frozen=True)
@@ -134,6 +152,7 @@ def run_probes(
     floor: float,
     max_certify_steps: int,
     settings: ProbeSettings = ProbeSettings(),
+    pivots=(),
 ) -> ProbeOutcome:
     """Try lift-and-slide escapes from ``start``.
 
@@ -159,6 +178,8 @@ def run_probes(
     max_certify_steps : int
         Certification budget per path (the probes' own budget may cut it shorter).
     settings : ProbeSettings
+    pivots : sequence of (3,) float
+        Points whose vertical axes the orbit probes turn about (the effectors' centres).
 
     Returns
     -------
@@ -166,7 +187,7 @@ def run_probes(
     """
     start = np.asarray(start, dtype=np.float64)
     position, quat = start[:3], start[3:]
-    checks = steps = tried = 0
+    checks = steps = tried = turn_checks = 0
     directions = probe_directions(axes)
 
     def spent() -> bool:
@@ -194,8 +215,37 @@ def run_probes(
                 return low
         return longest
 
-    def slide_out(corner, turn, words, skip=None) -> ProbeOutcome | None:
-        """The first straight slide out from ``corner`` (at orientation ``turn``) that is certified."""
+    def polyline_free(states: np.ndarray) -> bool:
+        """Every state along the polyline is free, checked at the resolution (turning probes' own budget)."""
+        nonlocal turn_checks
+        for first, second in zip(states[:-1], states[1:]):
+            motion = _motion_bound(first, second, length_scale)
+            count = max(1, int(np.ceil(motion / resolution)))
+            for k in range(1, count + 1):
+                if turn_checks >= settings.max_turn_checks:
+                    return False
+                turn_checks += 1
+                state = interpolate(first, second, k / count)
+                if not is_free(state[:3], state[3:]):
+                    return False
+        return True
+
+    def certified(path: np.ndarray, words: str) -> ProbeOutcome | None:
+        nonlocal steps, tried
+        tried += 1
+        allowed = min(max_certify_steps, settings.max_certify_steps - steps)
+        certificate = certify_path(path, clearance, length_scale, floor, allowed)
+        steps += certificate.steps
+        if certificate.certified:
+            return ProbeOutcome(True, checks + turn_checks, steps, path, certificate.min_clearance, words)
+        log.debug("turning probe rejected by certification: %s", certificate.reason)
+        return None
+
+    def slide_out(corner, turn, words, skip=None, lead=None) -> ProbeOutcome | None:
+        """The first straight slide out from ``corner`` (at orientation ``turn``) that is certified.
+
+        ``lead`` : (k, 7) float, the states between the start and the corner (an orbit), if any.
+        """
         nonlocal steps, tried
         for slide_direction in directions:
             if skip is not None and abs(slide_direction @ skip) >= SLIDE_SPREAD:
@@ -208,12 +258,14 @@ def run_probes(
             tried += 1
             ends = ((position, quat), (corner, turn), (corner + distance * slide_direction, turn))
             path = np.array([np.concatenate(e) for e in ends])
+            if lead is not None:
+                path = np.vstack([path[:1], lead, path[1:]])
             allowed = min(max_certify_steps, settings.max_certify_steps - steps)
             certificate = certify_path(path, clearance, length_scale, floor, allowed)
             steps += certificate.steps
             if certificate.certified:
                 words = f"{words}out along {_fmt(slide_direction)}"
-                return ProbeOutcome(True, checks, steps, path, certificate.min_clearance, words)
+                return ProbeOutcome(True, checks + turn_checks, steps, path, certificate.min_clearance, words)
             log.debug("probe rejected by certification: %s", certificate.reason)
         return None
 
@@ -253,7 +305,62 @@ def run_probes(
         found = slide_out(*corners[index])
         if found is not None:
             return found
-    return ProbeOutcome(False, checks, steps)
+    # 3. turning probes: screw out about the object's own vertical, or orbit an effector and slide out
+    horizontal = [d for d in directions if abs(d @ VERTICAL) < 1e-9]
+    for direction in horizontal:
+        distance = _distance_to_sphere(position, direction, goal_center, goal_radius)
+        for degrees in SCREW_ANGLES:
+            if turn_checks >= settings.max_turn_checks or steps >= settings.max_certify_steps:
+                return ProbeOutcome(False, checks + turn_checks, steps)
+            path = _screw_states(start, position, direction * distance, degrees)
+            if polyline_free(path):
+                found = certified(
+                    path, f"probe: turn {degrees:g} deg about the vertical while sliding out along {_fmt(direction)}"
+                )
+                if found is not None:
+                    return found
+    for pivot in pivots:
+        pivot = np.array([pivot[0], pivot[1], position[2]], dtype=np.float64)
+        for degrees in ORBIT_ANGLES:
+            if turn_checks >= settings.max_turn_checks or steps >= settings.max_certify_steps:
+                return ProbeOutcome(False, checks + turn_checks, steps)
+            arc = _orbit_states(start, pivot, degrees)
+            if not polyline_free(arc):
+                continue
+            corner = arc[-1]
+            found = slide_out(
+                corner[:3],
+                corner[3:],
+                f"probe: orbit {degrees:g} deg about the vertical through {_fmt(pivot)}, then ",
+                lead=arc[1:-1],
+            )
+            if found is not None:
+                return found
+    return ProbeOutcome(False, checks + turn_checks, steps)
+
+
+def _turned(start: np.ndarray, pivot: np.ndarray, degrees: float, shift: np.ndarray) -> np.ndarray:
+    """``start`` (7,) turned by ``degrees`` about the vertical through ``pivot`` (3,), then moved by ``shift`` (3,)."""
+    turn = axis_angle_matrix(VERTICAL, np.radians(degrees))
+    position = pivot + turn @ (start[:3] - pivot) + shift
+    return np.concatenate([position, matrix_to_quat(turn @ quat_to_matrix(start[3:]))])
+
+
+def _screw_states(start: np.ndarray, centre: np.ndarray, travel: np.ndarray, degrees: float) -> np.ndarray:
+    """States (n, 7) of the object turning about its own vertical by ``degrees`` while it moves by ``travel``."""
+    count = max(2, int(np.ceil(abs(degrees) / TURN_STEP_DEG)))
+    return np.array([_turned(start, centre, degrees * t, travel * t) for t in np.linspace(0.0, 1.0, count + 1)])
+
+
+def _orbit_states(start: np.ndarray, pivot: np.ndarray, degrees: float) -> np.ndarray:
+    """States (n, 7) of the object orbiting the vertical through ``pivot`` by ``degrees`` (turning with it)."""
+    count = max(2, int(np.ceil(abs(degrees) / TURN_STEP_DEG)))
+    return np.array([_turned(start, pivot, degrees * t, np.zeros(3)) for t in np.linspace(0.0, 1.0, count + 1)])
+
+
+def _motion_bound(first: np.ndarray, second: np.ndarray, length_scale: float) -> float:
+    """The farthest any object point (within ``length_scale`` of the centre) moves on the segment's interpolation."""
+    return float(np.linalg.norm(second[:3] - first[:3]) + quat_angle(first[3:], second[3:]) * length_scale)
 
 
 def _lifts(reach: float, resolution: float, count: int) -> list[float]:

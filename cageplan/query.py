@@ -15,7 +15,7 @@ from .planners import DEFAULT_PORTFOLIO, DEFAULT_PROBES, DEFAULT_SEED, DEFAULT_T
 from .planning import EscapeProblem, PlanStatus, plan_escape
 from .probes import run_probes
 from .scene import Scene
-from .slab import measure_slab, plan_planar_escape
+from .slab import PLANAR_PLANNER, measure_slab, plan_planar_escape
 from .tolerances import DEFAULT_TOLERANCES, Tolerances
 from .world import CollisionWorld
 
@@ -25,6 +25,9 @@ log = logging.getLogger(__name__)
 MAX_REFINEMENTS = 3
 #: Resolution divisor per refinement.
 REFINE_FACTOR = 4.0
+#: Share of the planning budget the planar planner gets when the start is in a thin slab; SE(3) planning keeps
+#: the rest, since the object may still escape by tilting.
+SLAB_SHARE = 0.5
 
 
 class Verdict(enum.Enum):
@@ -287,6 +290,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             resolution,
             floor,
             tolerances.max_certify_steps,
+            pivots=[body.pose[:3, 3] for body in scene.effectors],
         )
         probe_time = time.perf_counter() - probe_began
         if probe.escaped:
@@ -335,10 +339,10 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
     slab = measure_slab(world.is_free, start_state, L, resolution)
     checks += slab.checks
     if slab.thin:
-        share = 0.5  # the planar planner gets half the budget; SE(3) planning keeps the rest (tilting escapes)
+        share = SLAB_SHARE
         problem = EscapeProblem(world.is_free, start_state, L, center, goal_radius, resolution)
         planar_checks = None if settings.max_checks is None else max(1, int(share * settings.max_checks))
-        outcome = plan_planar_escape(problem, settings.planner, share * settings.time_limit, rng, planar_checks)
+        outcome = plan_planar_escape(problem, PLANAR_PLANNER, share * settings.time_limit, rng, planar_checks)
         attempts += 1
         checks += outcome.checks
         plan_time += outcome.time_s

@@ -32,6 +32,17 @@ from .planning import GOAL_BATCH, MAX_GOAL_SAMPLES, EscapeProblem, PlanOutcome, 
 
 log = logging.getLogger(__name__)
 
+#: Weight of yaw in the SE(2) distance (x and y are in object radii ``L``). At 1 the distance bounds how far,
+#: in units of ``L``, any object point moves, so nearest neighbours and the range mean the same in both.
+YAW_WEIGHT = 1.0
+#: Extension range of the planar planner, in SE(2) distance units (object radii). Measured on the U-plate
+#: puzzle 2 mm above its threshold (a 120-degree turn about a pin in its slot), 8 seeds, 20k checks each:
+#: OMPL's default range (about 1.6 L here) solved 4/8, 0.1 L 8/8 in ~5.7k checks, 0.3 L 8/8 in ~2.6k.
+PLANAR_RANGE = 0.3
+#: The planar planner, whatever the trial's SE(3) planner: on the same puzzle at 0.3 L, RRT solved 8/8,
+#: KPIECE1 0/8, RRTConnect 0/8 (3/8 and 7/8 on two others).
+PLANAR_PLANNER = "RRT"
+
 
 @dataclass(frozen=True)
 class SlabSettings:
@@ -68,6 +79,8 @@ class Slab:
         All three are below the :class:`SlabSettings` thresholds.
     checks : int
         Validity checks spent measuring.
+    time_s : float
+        Seconds spent measuring.
     """
 
     z: float
@@ -75,10 +88,18 @@ class Slab:
     pitch: float
     thin: bool
     checks: int
+    time_s: float = 0.0
 
     def row(self) -> dict:
         """The row's ``slab`` entry: z in scene units, angles in degrees."""
-        return {"z": self.z, "roll_deg": math.degrees(self.roll), "pitch_deg": math.degrees(self.pitch)}
+        return {
+            "z": self.z,
+            "roll_deg": math.degrees(self.roll),
+            "pitch_deg": math.degrees(self.pitch),
+            "thin": self.thin,
+            "checks": self.checks,
+            "time_s": round(self.time_s, 6),
+        }
 
 
 def measure_slab(
@@ -106,6 +127,7 @@ def measure_slab(
     -------
     slab : Slab
     """
+    began = time.perf_counter()
     start = np.asarray(start, dtype=np.float64)
     position, rotation = start[:3], quat_to_matrix(start[3:])
     checks = 0
@@ -135,7 +157,7 @@ def measure_slab(
     roll = sum(reach(turned(np.eye(3)[0], sign), angle_step) for sign in (1.0, -1.0))
     pitch = sum(reach(turned(np.eye(3)[1], sign), angle_step) for sign in (1.0, -1.0))
     thin = z < settings.thin_z * length_scale and roll < settings.thin_angle and pitch < settings.thin_angle
-    return Slab(z=z, roll=roll, pitch=pitch, thin=thin, checks=checks)
+    return Slab(z=z, roll=roll, pitch=pitch, thin=thin, checks=checks, time_s=time.perf_counter() - began)
 
 
 def plan_planar_escape(
@@ -168,6 +190,7 @@ def plan_planar_escape(
     ring = math.sqrt(max(problem.goal_radius**2 - height**2, 0.0))
     half = (ring + 0.25 * L) / L
     space = ob.SE2StateSpace()
+    space.setSubspaceWeight(1, YAW_WEIGHT)
     bounds = ob.RealVectorBounds(2)
     for axis in range(2):
         bounds.setLow(axis, problem.center[axis] / L - half)
@@ -202,7 +225,7 @@ def plan_planar_escape(
     pdef.addStartState(begin)
     goal = _planar_goal(si, problem.center[:2] / L, ring / L, rng)
     pdef.setGoal(goal)
-    algorithm, _, elapsed = solve(si, pdef, planner, time_limit, counter, max_checks)
+    algorithm, _, elapsed = solve(si, pdef, planner, time_limit, counter, max_checks, PLANAR_RANGE)
     checks = min(counter[0], limit) if max_checks is not None else counter[0]
     if pdef.hasExactSolution():  # never the planner status: an approximate solution is truthy
         solution = pdef.getSolutionPath()

@@ -6,9 +6,9 @@ The object is a polygon ``P`` in its own frame (reference point at the
 origin). At pose ``(x, y, θ)`` it occupies ``t + R(θ) P`` with ``t = (x, y)``.
 It collides with the disc ``D(c, r)`` when their interiors overlap, i.e. when
 ``dist(c, t + R(θ) P) < r``, i.e. when ``t`` lies in the open C-obstacle
-``c + R(θ)(-P) ⊕ B(r)`` (``B(r)`` the open disc of radius ``r``). The object
-*escapes* when a collision-free path joins the start pose to poses
-arbitrarily far away.
+``c + R(θ)(-P) ⊕ B(r)`` (``B(r)`` the open disc of radius ``r``); touching is
+allowed. The object *escapes* when a collision-free path joins the start
+pose to poses arbitrarily far away. Lengths are in any one unit.
 
 Yaw slices ``θ_k = θ0 + kΔ``, ``k = 0..n-1``, ``n = ceil(2π / yaw_step)`` and
 ``Δ = 2π / n``. In each slice the free set is a large box (containing every
@@ -71,8 +71,9 @@ so a lenient CAGED verdict then proves that no escape keeps ``|θ - θ0| <= W``.
 Verdicts: strict ESCAPES proves an escape; lenient CAGED proves a cage;
 lenient START_BLOCKED proves the start pose collides. The strict start can be
 blocked while the true start is free (it is then within the margin of a
-disc). Floating-point rounding in the overlay operations (relative 1e-15 or
-so) is not accounted for.
+disc). Not accounted for: floating-point rounding in the overlay operations
+(relative 1e-15 or so) and poses at exactly the eroded distance ``r - ε`` that
+are interior to ``U_in`` (a null set).
 """
 
 from __future__ import annotations
@@ -89,6 +90,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.validation import explain_validity
 
+from ..bisection import bisect_transition
 from ..errors import CageplanError
 from .polygons import _fmt
 
@@ -271,7 +273,7 @@ def _check_settings(func: str, yaw_step, quad_segs, yaw_window) -> tuple[float, 
 # --------------------------------------------------------------------------- geometry
 
 
-def _offset_polygon(polygon: Polygon, radius: float, quad_segs: int, contain: bool) -> Polygon:
+def _offset_polygon(polygon: Polygon, radius: float, quad_segs: int, contain: bool):
     """Polygonal enclosure of ``polygon ⊕ B̄(radius)``.
 
     ``contain=True``: a superset (vertex discs replaced by circumscribed
@@ -295,17 +297,56 @@ def _offset_polygon(polygon: Polygon, radius: float, quad_segs: int, contain: bo
         a, b = xy[ok], nxt[ok]
         pieces.extend(shapely.polygons(np.stack([a + normal, b + normal, b - normal, a - normal], axis=1)))
         pieces.extend(shapely.polygons(xy[:, None, :] + unit[None, :, :]))
-    out = shapely.union_all(pieces)
-    if not isinstance(out, Polygon):  # pieces all overlap the polygon, so the union is connected
-        out = max(getattr(out, "geoms", [out]), key=lambda g: g.area)
-    return out
+    # every piece touches the (connected) polygon, so this is one Polygon, possibly with holes
+    return shapely.union_all(pieces)
 
 
 @dataclass
 class _Slice:
     nodes: list  # geometry per node (Polygon or MultiPolygon of touching polygons)
     outer: list  # bool per node
-    tree: shapely.STRtree | None
+
+
+def _slicing(step: float) -> tuple[int, float]:
+    """(n, Δ): the number of slices for a requested yaw step and the spacing used, 2π / n."""
+    n = max(8, math.ceil(2 * math.pi / step - 1e-9))
+    return n, 2 * math.pi / n
+
+
+class _FreeSets:
+    """One variant's free set in any yaw slice: a box minus the polygonal C-obstacles.
+
+    Strict: obstacles ``c + R(θ) U_out(r + ε)``; lenient: ``c + R(θ) U_in(r - ε)``
+    for the discs with ``r > ε``.
+    """
+
+    def __init__(self, oracle: _Oracle, discs: list[Disc], delta: float, strict: bool, anchor):
+        self.eps = 2 * oracle.r_max * math.sin(delta / 2)
+        groups: dict[float, list[tuple[float, float]]] = {}
+        for disc in discs:
+            radius = disc.radius + self.eps if strict else disc.radius - self.eps
+            if radius > 0:
+                groups.setdefault(radius, []).append(disc.center)
+        self.shapes = []
+        reach = 0.0
+        for radius, centres in groups.items():
+            shape, extent = oracle.offset(radius, contain=strict)
+            self.shapes.append((shape, np.asarray(centres, dtype=np.float64)))
+            reach = max(reach, extent)
+        pts = np.array([c for _, cs in self.shapes for c in cs] + [tuple(anchor)], dtype=np.float64)
+        margin = reach + oracle.r_max  # any margin > 0 keeps every obstacle off the box's boundary
+        self.box = shapely.box(*(pts.min(axis=0) - margin), *(pts.max(axis=0) + margin))
+
+    def at(self, theta: float):
+        """Free set (Polygon or MultiPolygon) of the slice at yaw ``theta``."""
+        c, s = math.cos(theta), math.sin(theta)
+        rot_t = np.array([[c, s], [-s, c]])  # row vectors: xy @ R^T
+        obstacles = []
+        for shape, centres in self.shapes:
+            rotated = shapely.transform(shape, lambda xy, r=rot_t: xy @ r)
+            for centre in centres:
+                obstacles.append(shapely.transform(rotated, lambda xy, o=centre: xy + o))
+        return self.box.difference(shapely.union_all(obstacles)) if obstacles else self.box
 
 
 class _Oracle:
@@ -316,57 +357,33 @@ class _Oracle:
         xy = np.asarray(polygon.exterior.coords)
         self.r_max = float(np.hypot(xy[:, 0], xy[:, 1]).max())
         self.quad_segs = quad_segs
-        self._offsets: dict[tuple[float, bool], tuple[Polygon, float]] = {}
+        self._offsets: dict[tuple[float, bool], tuple[object, float]] = {}
 
-    def offset(self, radius: float, contain: bool) -> tuple[Polygon, float]:
+    def offset(self, radius: float, contain: bool) -> tuple[object, float]:
         """(offset of -P, largest vertex distance of the offset from the origin)."""
         key = (radius, contain)
         if key not in self._offsets:
             shape = _offset_polygon(self.reflected, radius, self.quad_segs, contain)
-            xy = np.asarray(shape.exterior.coords)
+            xy = shapely.get_coordinates(shape)
             self._offsets[key] = (shape, float(np.hypot(xy[:, 0], xy[:, 1]).max()))
         return self._offsets[key]
 
     def search(self, start, discs: list[Disc], step: float, window: float | None, strict: bool) -> SliceSearch:
         """One variant of the lazy breadth-first slice search."""
         x0, y0, yaw0 = start
-        n = max(8, math.ceil(2 * math.pi / step - 1e-9))
-        delta = 2 * math.pi / n
-        eps = 2 * self.r_max * math.sin(delta / 2)
+        n, delta = _slicing(step)
         wrap = window is None or window >= math.pi
         k_max = None if wrap else int(math.floor(window / delta + 1e-9))
-
-        groups: dict[float, list[tuple[float, float]]] = {}
-        for disc in discs:
-            radius = disc.radius + eps if strict else disc.radius - eps
-            if radius > 0 or strict:
-                groups.setdefault(radius, []).append(disc.center)
-        shapes = []
-        reach = 0.0
-        for radius, centres in groups.items():
-            shape, extent = self.offset(radius, contain=strict)
-            shapes.append((shape, np.asarray(centres, dtype=np.float64)))
-            reach = max(reach, extent)
-        pts = np.array([c for _, cs in shapes for c in cs] + [(x0, y0)], dtype=np.float64)
-        margin = reach + max(1.0, self.r_max)
-        box = shapely.box(*(pts.min(axis=0) - margin), *(pts.max(axis=0) + margin))
-        box_ring = box.exterior
+        sets = _FreeSets(self, discs, delta, strict, (x0, y0))
+        box_ring = sets.box.exterior
         cache: dict[int, _Slice] = {}
 
         def build(k: int) -> _Slice:
-            theta = yaw0 + k * delta
-            c, s = math.cos(theta), math.sin(theta)
-            rot_t = np.array([[c, s], [-s, c]])  # row vectors: xy @ R^T
-            obstacles = []
-            for shape, centres in shapes:
-                rotated = shapely.transform(shape, lambda xy, r=rot_t: xy @ r)
-                for centre in centres:
-                    obstacles.append(shapely.transform(rotated, lambda xy, o=centre: xy + o))
-            free = box.difference(shapely.union_all(obstacles)) if obstacles else box
+            free = sets.at(yaw0 + k * delta)
             polys = [g for g in getattr(free, "geoms", [free]) if isinstance(g, Polygon) and not g.is_empty]
             nodes = _merge_touching(polys)
             outer = [bool(g.intersects(box_ring)) for g in nodes]
-            return _Slice(nodes=nodes, outer=outer, tree=shapely.STRtree(nodes) if nodes else None)
+            return _Slice(nodes=nodes, outer=outer)
 
         def get(k: int) -> _Slice:
             key = k % n if wrap else k
@@ -398,12 +415,13 @@ class _Oracle:
                     continue
                 nxt = get(m2)
                 k2 = m2 % n if wrap else m2
-                for j in nxt.tree.query(geom, predicate="intersects") if nxt.tree is not None else ():
-                    key2 = (k2, int(j))
-                    if key2 in parent:
+                # a slice has a handful of components: plain tests beat an STRtree (measured)
+                for j, other in enumerate(nxt.nodes):
+                    key2 = (k2, j)
+                    if key2 in parent or not geom.intersects(other):
                         continue
                     parent[key2] = (key, m2)
-                    if nxt.outer[int(j)]:
+                    if nxt.outer[j]:
                         found = key2
                         break
                     queue.append(key2)
@@ -424,8 +442,6 @@ def _merge_touching(polys: list[Polygon]) -> list:
     """Group polygons that intersect (touch at a point or more) into one node each."""
     if len(polys) <= 1:
         return polys
-    tree = shapely.STRtree(polys)
-    left, right = tree.query(polys, predicate="intersects")
     root = list(range(len(polys)))
 
     def find(a):
@@ -434,10 +450,12 @@ def _merge_touching(polys: list[Polygon]) -> list:
             a = root[a]
         return a
 
-    for a, b in zip(left.tolist(), right.tolist()):
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            root[ra] = rb
+    for a in range(len(polys)):
+        for b in range(a + 1, len(polys)):
+            if polys[a].intersects(polys[b]):
+                ra, rb = find(a), find(b)
+                if ra != rb:
+                    root[ra] = rb
     groups: dict[int, list[Polygon]] = {}
     for i, p in enumerate(polys):
         groups.setdefault(find(i), []).append(p)
@@ -495,12 +513,15 @@ def planar_escape(
     oracle = _Oracle(polygon, quad_segs)
     strict = oracle.search(start, discs, step, window, strict=True)
     lenient = oracle.search(start, discs, step, window, strict=False)
-    n = max(8, math.ceil(2 * math.pi / step - 1e-9))
-    delta = 2 * math.pi / n
+    _, delta = _slicing(step)
     eps = 2 * oracle.r_max * math.sin(delta / 2)
     log.debug(
         "planar_escape: strict %s (%d slices), lenient %s (%d slices), eps %.3g",
-        strict.verdict.value, strict.slices_built, lenient.verdict.value, lenient.slices_built, eps,
+        strict.verdict.value,
+        strict.slices_built,
+        lenient.verdict.value,
+        lenient.slices_built,
+        eps,
     )
     return FreeSpaceResult(strict=strict, lenient=lenient, epsilon=eps, yaw_step=delta)
 
@@ -577,20 +598,9 @@ def escape_threshold(
         raise CageplanError(
             f"{func}: the strict search must escape at hi, got {at_hi.value} at hi={_fmt(hi_f)}; raise hi"
         )
-    a, b = lo_f, hi_f  # lenient: no escape at a, escape at b (strict escapes there)
-    while b - a > tol_f:
-        mid = 0.5 * (a + b)
-        if verdict(mid, strict=False) is PlanarVerdict.ESCAPES:
-            b = mid
-        else:
-            a = mid
-    lower = a
-    a, b = lower, hi_f  # strict: no escape at a (lenient has none), escape at b
-    while b - a > tol_f:
-        mid = 0.5 * (a + b)
-        if verdict(mid, strict=True) is PlanarVerdict.ESCAPES:
-            b = mid
-        else:
-            a = mid
-    log.debug("%s: bracket [%.6g, %.6g] after %d searches", func, lower, b, count)
-    return OracleThreshold(lower=lower, upper=b, evaluations=count)
+    # lenient: no escape at lo, an escape at hi (strict escapes there, and strict free space is inside lenient's)
+    lower = bisect_transition(lambda s: verdict(s, strict=False) is not PlanarVerdict.ESCAPES, lo_f, hi_f, tol_f).holds
+    # strict: no escape at lower (lenient has none there), an escape at hi
+    upper = bisect_transition(lambda s: verdict(s, strict=True) is not PlanarVerdict.ESCAPES, lower, hi_f, tol_f).fails
+    log.debug("%s: bracket [%.6g, %.6g] after %d searches", func, lower, upper, count)
+    return OracleThreshold(lower=lower, upper=upper, evaluations=count)

@@ -30,6 +30,9 @@ ELLIPSE_MAX_VERTICES = 100_000
 #: Fewest vertices :func:`ellipse` produces, however large chord_error is.
 ELLIPSE_MIN_VERTICES = 8
 
+#: Parts and holes of a mesh footprint smaller than this fraction of its area are rounding dust, dropped.
+FOOTPRINT_DUST = 1e-9
+
 
 def _fmt(value) -> str:
     """A number as it appears in error messages: ``30`` for 30.0, ``0.1`` for 0.1."""
@@ -207,8 +210,14 @@ def t_shape(bar_width: float, bar_height: float, stem_width: float, stem_height:
     _less("t_shape", "stem_width", sw, "bar_width", bw)
     top = sh + bh
     coords = [
-        (-sw / 2, 0.0), (sw / 2, 0.0), (sw / 2, sh), (bw / 2, sh),
-        (bw / 2, top), (-bw / 2, top), (-bw / 2, sh), (-sw / 2, sh),
+        (-sw / 2, 0.0),
+        (sw / 2, 0.0),
+        (sw / 2, sh),
+        (bw / 2, sh),
+        (bw / 2, top),
+        (-bw / 2, top),
+        (-bw / 2, sh),
+        (-sw / 2, sh),
     ]
     return _finish("t_shape", coords, centre=True)
 
@@ -263,8 +272,18 @@ def h_shape(width: float, height: float, bar_thickness: float, post_thickness: f
     _less("h_shape", "bar_thickness", b, "height", h)
     y0, y1 = (h - b) / 2, (h + b) / 2
     coords = [
-        (0.0, 0.0), (p, 0.0), (p, y0), (w - p, y0), (w - p, 0.0), (w, 0.0),
-        (w, h), (w - p, h), (w - p, y1), (p, y1), (p, h), (0.0, h),
+        (0.0, 0.0),
+        (p, 0.0),
+        (p, y0),
+        (w - p, y0),
+        (w - p, 0.0),
+        (w, 0.0),
+        (w, h),
+        (w - p, h),
+        (w - p, y1),
+        (p, y1),
+        (p, h),
+        (0.0, h),
     ]
     return _finish("h_shape", coords, centre=True)
 
@@ -314,8 +333,18 @@ def cross_shape(arm_length: float, arm_width: float) -> Polygon:
     _less("cross_shape", "arm_width", wid, "arm_length", length)
     l2, w2 = length / 2, wid / 2
     coords = [
-        (-w2, -l2), (w2, -l2), (w2, -w2), (l2, -w2), (l2, w2), (w2, w2),
-        (w2, l2), (-w2, l2), (-w2, w2), (-l2, w2), (-l2, -w2), (-w2, -w2),
+        (-w2, -l2),
+        (w2, -l2),
+        (w2, -w2),
+        (l2, -w2),
+        (l2, w2),
+        (w2, w2),
+        (w2, l2),
+        (-w2, l2),
+        (-w2, w2),
+        (-l2, w2),
+        (-l2, -w2),
+        (-w2, -w2),
     ]
     return _finish("cross_shape", coords, centre=True)
 
@@ -370,13 +399,19 @@ def from_vertices(xy) -> Polygon:
     return orient(polygon, 1.0)
 
 
+def _without_pinholes(polygon: Polygon, dust: float) -> Polygon:
+    holes = [h for h in polygon.interiors if Polygon(h).area > dust]
+    return polygon if len(holes) == len(polygon.interiors) else Polygon(polygon.exterior, holes)
+
+
 def mesh_footprint(mesh) -> Polygon:
     """Top-view footprint of a triangle mesh: the union of its triangles projected onto the xy plane.
 
     The mesh frame is kept: the origin is the projection of the mesh's
     origin. Triangles whose projection has (near) zero area (vertical faces)
     are dropped before the union. Holes of the footprint (e.g. a ring's) are
-    kept.
+    kept; parts and holes smaller than ``FOOTPRINT_DUST`` times the area
+    (rounding pinholes of the union) are dropped.
 
     Parameters
     ----------
@@ -411,8 +446,10 @@ def mesh_footprint(mesh) -> Polygon:
             f"got all {len(faces)} faces degenerate in projection"
         )
     union = shapely.union_all(shapely.polygons(tri[keep]))
-    parts = list(union.geoms) if hasattr(union, "geoms") else [union]
-    parts = [p for p in parts if isinstance(p, Polygon) and p.area > 0]
+    parts = [p for p in getattr(union, "geoms", [union]) if isinstance(p, Polygon) and p.area > 0]
+    # the union of many triangles leaves slivers and pinholes of rounding size (1e-30 of the area)
+    dust = FOOTPRINT_DUST * sum(p.area for p in parts)
+    parts = [_without_pinholes(p, dust) for p in parts if p.area > dust]
     if len(parts) != 1:
         raise GeometryError(
             f"mesh_footprint: the footprint must be one connected outline, got {len(parts)} separate parts"
