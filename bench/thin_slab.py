@@ -1,8 +1,9 @@
 """Thin slabs: cageplan's certified escape_min against the exact planar oracle on 10 plate puzzles.
 
-Each puzzle (cageplan.planar.puzzles.TURNING_PUZZLES: T, L, H, U and cross
-plates 4 mm thick under a lid with 0.5 mm of room, among three discs) is
-judged twice:
+Each puzzle (cageplan.planar.puzzles.TURNING_PUZZLES: seven T, U and L plates
+whose escape needs a turn of more than 45 degrees, then PLAIN_PUZZLES: two H
+and a cross; all 4 mm thick under a lid with 0.5 mm of room, among three
+discs) is judged twice:
 
 - the planar oracle brackets the threshold separation at a fine yaw step
   (its grid error is the bracket's width);
@@ -30,7 +31,7 @@ from _common import report
 import cageplan
 from cageplan.api import default_settings, escape
 from cageplan.planar.free_space import escape_threshold
-from cageplan.planar.puzzles import TURNING_PUZZLES, puzzle_config
+from cageplan.planar.puzzles import PLAIN_PUZZLES, TURNING_PUZZLES, puzzle_config
 
 YAW_STEP = math.radians(0.2)
 SEEDS = (1, 2, 3)
@@ -75,7 +76,7 @@ def judge(spec, folder: Path) -> dict:
 
 def main(count: int) -> None:
     with tempfile.TemporaryDirectory(prefix="thin-slab-") as scratch:
-        rows = [judge(spec, Path(scratch)) for spec in TURNING_PUZZLES[:count]]
+        rows = [judge(spec, Path(scratch)) for spec in (TURNING_PUZZLES + PLAIN_PUZZLES)[:count]]
     for row in rows:
         sys.stderr.write(f"{row}\n")
     finite = [t for row in rows for t in row["escape_s_at_plus_2mm"] if t != float("inf")]

@@ -236,6 +236,11 @@ def check_output(out_dir: Path, *, resume: bool, overwrite: bool) -> None:
     config loading and preflight before a predictable refusal. It reads,
     never repairs.
     """
+    out_dir = Path(out_dir)
+    if not out_dir.exists():
+        # nothing there yet: no rows to refuse and no run holding it; create nothing before the config loads
+        _check_creatable(out_dir)
+        return
     probe = Checkpoint(out_dir, resume=resume, overwrite=overwrite)
     _check_writable_folder(probe.out_dir)
     probe._acquire_lock()
@@ -267,6 +272,20 @@ def _rewrite(path: Path, rows: list[dict]) -> None:
         handle.flush()
         os.fsync(handle.fileno())
     os.replace(temporary, path)
+
+
+def _check_creatable(out_dir: Path) -> None:
+    """``--out`` does not exist yet: its nearest existing ancestor must be a folder this process can write."""
+    ancestor = out_dir
+    while not ancestor.exists() and ancestor != ancestor.parent:
+        ancestor = ancestor.parent
+    reason = None
+    if not ancestor.is_dir():
+        reason = "Not a directory"
+    elif not os.access(ancestor, os.W_OK | os.X_OK):
+        reason = "Permission denied"
+    if reason is not None:
+        raise ConfigError([f"--out: cannot create the folder {out_dir}: {reason}"], source="command line")
 
 
 def _check_writable_folder(out_dir: Path) -> None:

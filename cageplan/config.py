@@ -37,6 +37,7 @@ from .schema import (  # noqa: F401  (parse_* and read_yaml are re-exported: con
     _fmt,
     _join,
     parse_body,
+    parse_object,
     parse_pose,
     parse_primitive,
     parse_shape,
@@ -166,6 +167,7 @@ class CageSpec:
     config_hash: str
     source: str = "config"
     contact_key: str = "tolerances.contact"  #: where the contact tolerance was set, for its error
+    space: str = "se3"  #: ``se3``, or ``planar``: the object moves in x, y and yaw only (planned in SE(2))
 
     @functools.cached_property
     def family(self):
@@ -415,7 +417,9 @@ COMMON_CAGE_KEYS = (
     "tolerance",
     "planner",
     "tolerances",
+    "space",
 )
+SPACES = ("se3", "planar")
 
 
 CAGE_NAME = re.compile(r"[A-Za-z0-9._-]+")
@@ -464,12 +468,9 @@ def load_config(source, base_dir=None) -> Config:
     raw_objects = raw.get("objects", {})
     if isinstance(raw_objects, dict):
         for name, spec in raw_objects.items():
-            with problems.file_scope() as files:
-                shape, collision, notes = parse_shape(problems, f"objects.{name}", spec)
-            if shape is not None:
-                objects[name] = ObjectSpec(
-                    name=str(name), source_shape=shape, collision=collision, read_notes=notes, files=files
-                )
+            parsed = parse_object(problems, f"objects.{name}", str(name), spec)
+            if parsed is not None:
+                objects[name] = parsed
     elif "objects" in raw:
         problems.add("objects", f"must be a mapping of name -> shape, got {_fmt(raw_objects)}")
 
@@ -537,6 +538,7 @@ def parse_cage(
     else:
         obj = objects.get(object_name)
     search = problems.choice(_join(path, "search"), raw.get("search", "sweep"), SEARCH_METHODS) or "sweep"
+    space = problems.choice(_join(path, "space"), raw.get("space", "se3"), SPACES) or "se3"
     separation = None
     if "separation" in raw:
         separation = parse_separation(
@@ -591,4 +593,5 @@ def parse_cage(
         config_hash=digest,
         source=source,
         contact_key=_join(path, "tolerances.contact") if own_contact else "tolerances.contact",
+        space=space,
     )

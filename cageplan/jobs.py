@@ -11,7 +11,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass
 
-from .query import QuerySettings, Verdict, run_query
+from .query import QuerySettings, Space, Verdict, run_query
 from .rows import QueryRow, row_key
 from .soft import has_soft_parts, soft_hold
 
@@ -66,6 +66,7 @@ def jobs_for(cage, separation: float) -> list[QueryJob]:
             clearance_floor=cage.tolerances.clearance_floor,
             # probes use no randomness: later trials would repeat the first one's
             probes=cage.planner.probes and trial == 0,
+            space=Space(cage.space),
         )
         jobs.append(QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings))
     return jobs

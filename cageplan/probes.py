@@ -153,6 +153,7 @@ def run_probes(
     max_certify_steps: int,
     settings: ProbeSettings = ProbeSettings(),
     pivots=(),
+    planar: bool = False,
 ) -> ProbeOutcome:
     """Try lift-and-slide escapes from ``start``.
 
@@ -180,6 +181,8 @@ def run_probes(
     settings : ProbeSettings
     pivots : sequence of (3,) float
         Points whose vertical axes the orbit probes turn about (the effectors' centres).
+    planar : bool
+        The object moves in the plane (``space: planar``): only horizontal slides and turns about the vertical.
 
     Returns
     -------
@@ -189,6 +192,9 @@ def run_probes(
     position, quat = start[:3], start[3:]
     checks = steps = tried = turn_checks = 0
     directions = probe_directions(axes)
+    if planar:
+        directions = directions[np.abs(directions @ VERTICAL) < 1e-9]
+    turn_axes = [VERTICAL] if planar else directions[::2]  # one sign per axis: the angles carry both senses
 
     def spent() -> bool:
         return checks >= settings.max_checks or steps >= settings.max_certify_steps or tried >= settings.max_candidates
@@ -281,7 +287,7 @@ def run_probes(
                 (position + lift * direction, quat, f"probe: {lift:.4g} along {_fmt(direction)}, then ", direction)
             )
     start_rotation = quat_to_matrix(quat)
-    for axis in directions[::2]:  # one sign per axis: the angles carry both senses
+    for axis in turn_axes:
         for degrees in TURN_ANGLES:
             if spent():
                 break

@@ -39,6 +39,13 @@ class Verdict(enum.Enum):
     INVALID_START = "invalid_start"  #: the object penetrates a body at the start
 
 
+class Space(enum.Enum):
+    """Where the object moves."""
+
+    SE3 = "se3"  #: rigid motions in space
+    PLANAR = "planar"  #: x, y and yaw in the plane of the table (``space: planar``), planned in SE(2)
+
+
 @dataclass(frozen=True)
 class QuerySettings:
     """Budget and tolerances of one query, in scene units (``None``: derived from the scene).
@@ -58,6 +65,8 @@ class QuerySettings:
     resolution, contact, margin, clearance_floor : float or None
     probes : bool
         Try the straight-line escape probes before planning.
+    space : Space
+        ``Space.PLANAR`` plans in SE(2) only (probes slide and turn in the plane); the path is certified in SE(3).
     """
 
     planner: str = DEFAULT_PORTFOLIO[0]
@@ -69,6 +78,7 @@ class QuerySettings:
     margin: float | None = None
     clearance_floor: float | None = None
     probes: bool = DEFAULT_PROBES
+    space: Space = Space.SE3
 
 
 class Finder(enum.Enum):
@@ -229,6 +239,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
     result : EscapeResult
     """
     began = time.perf_counter()
+    planar = settings.space is Space.PLANAR
     L = scene.object_radius
     common = dict(planner=settings.planner, seed=settings.seed, **resolve_tolerances(scene, settings, tolerances))
     margin, contact = common["margin"], common["contact_tolerance"]
@@ -291,6 +302,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             floor,
             tolerances.max_certify_steps,
             pivots=[body.pose[:3, 3] for body in scene.effectors],
+            planar=planar,
         )
         probe_time = time.perf_counter() - probe_began
         if probe.escaped:
@@ -336,9 +348,9 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         )
 
     # -- a thin slab of free space (flat object under a palm or lid): plan in the plane first ------------
-    slab = measure_slab(world.is_free, start_state, L, resolution)
-    checks += slab.checks
-    if slab.thin:
+    slab = None if planar else measure_slab(world.is_free, start_state, L, resolution)
+    checks += 0 if slab is None else slab.checks
+    if slab is not None and slab.thin:
         share = SLAB_SHARE
         problem = EscapeProblem(world.is_free, start_state, L, center, goal_radius, resolution)
         planar_checks = None if settings.max_checks is None else max(1, int(share * settings.max_checks))
@@ -365,7 +377,10 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             goal_radius=goal_radius,
             resolution=resolution,
         )
-        outcome = plan_escape(problem, settings.planner, remaining, rng, checks_left)
+        if planar:  # x, y and yaw only, lifted to SE(3) for certification
+            outcome = plan_planar_escape(problem, settings.planner, remaining, rng, checks_left)
+        else:
+            outcome = plan_escape(problem, settings.planner, remaining, rng, checks_left)
         attempts += 1
         checks += outcome.checks
         plan_time += outcome.time_s
@@ -380,7 +395,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         common["resolution"] = resolution
     verdict = Verdict.UNCERTIFIED if tunnels else Verdict.NO_ESCAPE_FOUND
     limit = f"{settings.time_limit:g} s" + ("" if settings.max_checks is None else f" or {settings.max_checks} checks")
-    budget = f"{settings.planner}, {limit}, {checks} states checked"
+    budget = f"{settings.planner}{' in SE(2)' if planar else ''}, {limit}, {checks} states checked"
     message = (
         f"{tunnels} planner path(s) failed certification; budget {budget}"
         if tunnels

@@ -69,6 +69,8 @@ class ObjectSpec:
         Mesh-check warnings from reading the file.
     files : dict of str to str
         The files read for it (resolved path -> sha256 of the bytes).
+    outline : Outline or None
+        For a ``polygon:`` object, its planar outline (:mod:`cageplan.planar.polygons`); the shape is its prism.
     """
 
     name: str
@@ -76,6 +78,7 @@ class ObjectSpec:
     collision: str = "mesh"
     read_notes: tuple = ()
     files: dict = field(default_factory=dict)
+    outline: object = None  #: the planar Outline of a ``polygon:`` object (``None`` for meshes and primitives)
 
     @functools.cached_property
     def _collision_shape(self) -> tuple:
@@ -308,6 +311,71 @@ def parse_shape(problems: Problems, path: str, raw, allowed_extra=()) -> tuple[S
     shape = Shape.from_mesh(mesh, source=str(full))
     # a convex decomposition is geometry: ObjectSpec runs it when the cage is built
     return shape, collision, tuple(report.warnings())
+
+
+OBJECT_KEYS = ("primitive", "mesh", "scale", "collision", "polygon", "thickness")
+
+
+def parse_object(problems: Problems, path: str, name: str, raw):
+    """An ``objects:`` entry: a primitive, a mesh, or ``polygon: {type, ...}`` with a ``thickness`` (a prism).
+
+    Returns
+    -------
+    object : ObjectSpec or None
+    """
+    if isinstance(raw, dict) and "polygon" in raw:
+        problems.mapping(path, raw, ("polygon", "thickness", "collision"), required=("thickness",))
+        outline = parse_outline(problems, _join(path, "polygon"), raw["polygon"])
+        thickness = None
+        if "thickness" in raw:
+            thickness = problems.number(_join(path, "thickness"), raw["thickness"], positive=True)
+        if outline is None or thickness is None:
+            return None
+        from .planar.polygons import prism
+
+        shape = Shape.from_mesh(prism(outline.polygon, thickness), source=f"{path} ({outline.kind})")
+        collision = problems.choice(_join(path, "collision"), raw.get("collision", "mesh"), COLLISION_MODES) or "mesh"
+        return ObjectSpec(name=name, source_shape=shape, collision=collision, outline=outline)
+    with problems.file_scope() as files:
+        shape, collision, notes = parse_shape(problems, path, raw, allowed_extra=())
+    if shape is None:
+        return None
+    return ObjectSpec(name=name, source_shape=shape, collision=collision, read_notes=notes, files=files)
+
+
+def parse_outline(problems: Problems, path: str, raw):
+    """``{type: t_shape, bar_width: ..., ...}``, ``{type: vertices, points: [[x, y], ...]}`` or
+    ``{type: footprint, mesh: FILE, scale: 1}`` -> Outline or None."""
+    from .planar import polygons
+
+    kinds = tuple(polygons.OUTLINE_PARAMS) + ("vertices", "footprint")
+    if not isinstance(raw, dict):
+        problems.add(path, f"must be a mapping with a type ({', '.join(kinds)}), got {_fmt(raw)}")
+        return None
+    kind = problems.choice(_join(path, "type"), raw.get("type"), kinds)
+    if kind is None:
+        return None
+    try:
+        if kind == "vertices":
+            problems.mapping(path, raw, ("type", "points"), required=("points",))
+            if "points" not in raw:
+                return None
+            return polygons.Outline(kind, (), polygons.from_vertices(raw["points"]))
+        if kind == "footprint":
+            problems.mapping(path, raw, ("type", "mesh", "scale"), required=("mesh",))
+            shape, _, _ = parse_shape(problems, path, {k: v for k, v in raw.items() if k != "type"})
+            if shape is None:
+                return None
+            return polygons.Outline(kind, (), polygons.mesh_footprint(shape.to_trimesh()))
+        _, names = polygons.OUTLINE_PARAMS[kind]
+        problems.mapping(path, raw, ("type",) + names, required=names)
+        values = {n: problems.number(_join(path, n), raw[n], positive=True) for n in names if n in raw}
+        if len(values) < len(names) or None in values.values():
+            return None
+        return polygons.build_outline(kind, **values)
+    except (GeometryError, TypeError, ValueError) as exc:
+        problems.add(path, str(exc))
+        return None
 
 
 def parse_primitive(problems: Problems, path: str, raw) -> Shape | None:

@@ -140,7 +140,8 @@ def soft_hold(scene: Scene, settings, seed: int, samples: int = HOLD_SAMPLES) ->
 
     The component is sampled by a tree grown from the start pose against the
     rigid parts only, at the query's planning margin and resolution: random
-    targets within one object radius ``L`` of the start, in any orientation,
+    targets within one object radius ``L`` of the start, in any orientation
+    (in a planar cage: in the plane, turned about the vertical),
     reached in steps of at most ``HOLD_STEP`` resolutions (the metric is
     translation plus ``L`` times the rotation angle). Each tree pose is then
     tested against every soft layer.
@@ -158,8 +159,8 @@ def soft_hold(scene: Scene, settings, seed: int, samples: int = HOLD_SAMPLES) ->
     hold : SoftHold
     """
     from .certify import interpolate
-    from .geometry.transforms import random_quaternions
-    from .query import check_start, resolve_tolerances
+    from .geometry.transforms import axis_angle_matrix, matrix_to_quat, quat_to_matrix, random_quaternions
+    from .query import Space, check_start, resolve_tolerances
     from .world import CollisionWorld
 
     tolerances = resolve_tolerances(scene, settings)
@@ -169,15 +170,23 @@ def soft_hold(scene: Scene, settings, seed: int, samples: int = HOLD_SAMPLES) ->
         return SoftHold(0, 0)
     scale, step = scene.object_radius, HOLD_STEP * tolerances["resolution"]
     rng = np.random.default_rng(seed)
+    planar = settings.space is Space.PLANAR
+    start_rotation = quat_to_matrix(start.quat)
     nodes = np.zeros((samples, 7))
     nodes[0] = np.concatenate([start.position, start.quat])
     count = 1
     for _ in range(samples * HOLD_ATTEMPTS_PER_SAMPLE):
         if count >= samples:
             break
-        offset = rng.normal(size=3)
-        offset *= scale * rng.random() ** (1.0 / 3.0) / np.linalg.norm(offset)
-        target = np.concatenate([nodes[0, :3] + offset, random_quaternions(rng, 1)[0]])
+        if planar:  # x, y within L of the start, any yaw about the vertical: the plane the object moves in
+            offset = np.append(rng.normal(size=2), 0.0)
+            offset *= scale * np.sqrt(rng.random()) / np.linalg.norm(offset)
+            turn = axis_angle_matrix(np.array([0.0, 0.0, 1.0]), rng.uniform(-np.pi, np.pi))
+            target = np.concatenate([nodes[0, :3] + offset, matrix_to_quat(turn @ start_rotation)])
+        else:
+            offset = rng.normal(size=3)
+            offset *= scale * rng.random() ** (1.0 / 3.0) / np.linalg.norm(offset)
+            target = np.concatenate([nodes[0, :3] + offset, random_quaternions(rng, 1)[0]])
         tree = nodes[:count]
         turns = 2.0 * np.arccos(np.minimum(1.0, np.abs(tree[:, 3:] @ target[3:])))
         gaps = np.linalg.norm(tree[:, :3] - target[:3], axis=1) + scale * turns

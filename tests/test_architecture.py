@@ -151,7 +151,9 @@ cages:
 
 
 def test_every_registry_entry_is_a_cage_type():
-    assert set(CAGE_TYPES) == {"custom", "soft", "ring", "vertex-vertex", "vertex-face", "edge-edge", "four-pin"}
+    assert set(CAGE_TYPES) == {
+        "custom", "soft", "ring", "vertex-vertex", "vertex-face", "edge-edge", "four-pin", "robots"
+    }  # fmt: skip
     for name, entry in CAGE_TYPES.items():
         assert isinstance(entry, CageType), name
         assert entry.name == name
@@ -192,7 +194,8 @@ def test_build_cage_errors_name_the_keyword():
     with pytest.raises(ConfigError) as error:
         build_cage("four_pin", cube)
     assert error.value.problems == [
-        "type: must be one of custom, soft, ring, vertex-vertex, vertex-face, edge-edge, four-pin, got 'four_pin'"
+        "type: must be one of custom, soft, ring, vertex-vertex, vertex-face, edge-edge, four-pin, robots, "
+        "got 'four_pin'"
     ]
 
 

@@ -15,7 +15,7 @@ from cageplan.runner import Runner, read_rows
 
 TORUS = """
 units: m
-planner: {{name: [RRT, RRTConnect], time_limit: {time_limit}, trials: 2, seed: 5}}
+planner: {{name: [RRT, RRTConnect], time_limit: 30.0, checks: {checks}, trials: 2, seed: 5}}
 objects:
   ring: {{primitive: {{type: torus, major_radius: 0.04, minor_radius: 0.008}}}}
 cages:
@@ -33,10 +33,10 @@ cages:
 """
 
 
-def torus_config(write_config, separation="{values: [0.012, 0.022]}", search="sweep", time_limit=1.5, name="ring.yaml"):
-    # Escapes here take 0.1-0.3 s; the budget leaves room for a loaded CI machine, where a
-    # time-limited query could otherwise miss an escape that the same seed finds on a quiet one.
-    return write_config(TORUS.format(separation=separation, search=search, time_limit=time_limit), name)
+def torus_config(write_config, separation="{values: [0.012, 0.022]}", search="sweep", checks=60000, name="ring.yaml"):
+    # A budget of validity checks gives the same rows on a quiet machine and a loaded one: the planner's escapes at
+    # 0.022 take 14,000 checks; the 30 s time limit only caps a slow machine.
+    return write_config(TORUS.format(separation=separation, search=search, checks=checks), name)
 
 
 def test_verify_writes_every_output(write_config, tmp_path, capsys):
@@ -100,8 +100,8 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
     resolved = yaml.safe_load((out / "config.resolved.yaml").read_text())
     assert resolved["cages"][0]["planner"] == {
         "names": ["RRT", "RRTConnect"],
-        "time_limit": 1.5,
-        "checks": None,
+        "time_limit": 30.0,
+        "checks": 60000,
         "trials": 2,
         "seed": 5,
         "resolution": None,
@@ -111,9 +111,7 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
 
 def test_bisection_brackets_the_tube_diameter(write_config, tmp_path):
     config = load_config(
-        torus_config(
-            write_config, separation="{start: 0.010, stop: 0.024, step: 0.002}", search="bisect", time_limit=1.0
-        )
+        torus_config(write_config, separation="{start: 0.010, stop: 0.024, step: 0.002}", search="bisect")
     )
     summaries, rows = Runner(config, tmp_path / "bisect", workers=2).run()
     summary = summaries[0]
@@ -155,7 +153,7 @@ def cli(*args, **kwargs):
 
 
 def test_resume_after_a_kill_loses_nothing_and_redoes_nothing(write_config, tmp_path):
-    path = torus_config(write_config, separation="{values: [0.010, 0.011, 0.012, 0.013, 0.014]}", time_limit=0.5)
+    path = torus_config(write_config, separation="{values: [0.010, 0.011, 0.012, 0.013, 0.014]}", checks=40000)
     out = tmp_path / "out"
     rows_file = out / "queries.jsonl"
     process = cli("verify", str(path), "--out", str(out), "--workers", "1", start_new_session=True)

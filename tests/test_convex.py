@@ -51,7 +51,9 @@ def test_washer_under_a_fingertip_same_answer_as_mesh_or_convex(washer_file, wri
     cage = config.cages[0]
     if collision == "convex":
         assert any("convex decomposition" in note for note in config.objects["washer"].notes)
-    below = run_query(cage.family.scene(0.007), QuerySettings(planner="RRT", time_limit=0.5, seed=3))
-    above = run_query(cage.family.scene(0.014), QuerySettings(planner="RRT", time_limit=3.0, seed=3))
+    below = run_query(
+        cage.family.scene(0.007), QuerySettings(planner="RRT", time_limit=30.0, max_checks=20_000, seed=3)
+    )
+    above = run_query(cage.family.scene(0.014), QuerySettings(planner="RRT", time_limit=30.0, max_checks=3_000, seed=3))
     assert below.verdict is Verdict.NO_ESCAPE_FOUND  # fingertip lower than the 10 mm washer
     assert above.verdict is Verdict.ESCAPED

@@ -30,7 +30,7 @@ def problem(is_valid, resolution=0.01):
 
 @pytest.mark.parametrize("planner", ["RRT", "RRTConnect", "KPIECE1", "BITstar"])
 def test_escape_through_a_hole_reaches_the_far_region(planner):
-    outcome = plan_escape(problem(shell_world(hole=True)), planner, 5.0, np.random.default_rng(1))
+    outcome = plan_escape(problem(shell_world(hole=True)), planner, 30.0, np.random.default_rng(1), max_checks=50_000)
     assert outcome.status is PlanStatus.EXACT
     assert outcome.path[0] == pytest.approx(START)
     assert np.linalg.norm(outcome.path[-1, :3]) >= 0.8
@@ -38,7 +38,9 @@ def test_escape_through_a_hole_reaches_the_far_region(planner):
 
 
 def test_closed_shell_gives_no_escape():
-    outcome = plan_escape(problem(shell_world(hole=False)), "RRTConnect", 0.3, np.random.default_rng(1))
+    outcome = plan_escape(
+        problem(shell_world(hole=False)), "RRTConnect", 30.0, np.random.default_rng(1), max_checks=100_000
+    )
     assert outcome.status is PlanStatus.NOT_FOUND
     assert len(outcome.path) == 0
 

@@ -114,9 +114,11 @@ def test_analytic_cage_has_no_certified_escape_in_3d(write_config, name):
     bound = cage.family.analytic["analytic_caged_max"]
     inside = cage.family.scene(0.97 * bound)
     for planner in ("RRT", "KPIECE1", "RRTConnect"):
-        result = run_query(inside, QuerySettings(planner=planner, time_limit=1.0, seed=8))
+        result = run_query(inside, QuerySettings(planner=planner, time_limit=30.0, max_checks=60_000, seed=8))
         assert result.verdict is Verdict.NO_ESCAPE_FOUND, (planner, result.message)
-    outside = run_query(cage.family.scene(1.5 * bound), QuerySettings(planner="KPIECE1", time_limit=5.0, seed=8))
+    outside = run_query(
+        cage.family.scene(1.5 * bound), QuerySettings(planner="KPIECE1", time_limit=30.0, max_checks=15_000, seed=8)
+    )
     assert outside.verdict is Verdict.ESCAPED  # the check can fail: well outside, it escapes
 
 

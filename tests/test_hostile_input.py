@@ -125,11 +125,15 @@ def test_a_config_that_is_not_utf8_names_the_byte(tmp_path, capsys):
     assert one_problem(err) == "not UTF-8 text: byte 0xe9 at line 2 (offset 14); save the file as UTF-8"
 
 
-def test_a_config_path_that_is_a_directory(tmp_path, capsys):
-    assert main(["verify", str(tmp_path)]) == 2
+def test_a_config_path_that_is_a_directory(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the default --out is results/<config stem> here
+    config = tmp_path / "configs"
+    config.mkdir()
+    assert main(["verify", str(config)]) == 2
     assert capsys.readouterr().err == (
-        f"error: {tmp_path}: 1 configuration error\n  {tmp_path}: is a directory, expected a YAML file\n"
+        f"error: {config}: 1 configuration error\n  {config}: is a directory, expected a YAML file\n"
     )
+    assert not (tmp_path / "results").exists()  # a refused config leaves no output folder behind
 
 
 @pytest.mark.parametrize(

@@ -1,7 +1,9 @@
 """Known answers: analytic escape thresholds, checked through full certified queries.
 
-Budgets are small; below-threshold cases use every planner of the default
-portfolio, so "no escape" is not an artefact of one planner.
+Budgets are small counts of validity checks, so that the answers do not depend
+on the machine's load (the time limit only caps a slow machine); below-threshold
+cases use every planner of the default portfolio, so "no escape" is not an
+artefact of one planner.
 """
 
 import numpy as np
@@ -12,8 +14,8 @@ from cageplan.planners import DEFAULT_PORTFOLIO
 from cageplan.query import QuerySettings, Verdict, run_query
 
 
-def query(scene, planner, time_limit=0.5, **kw):
-    return run_query(scene, QuerySettings(planner=planner, time_limit=time_limit, seed=7, **kw))
+def query(scene, planner, max_checks=50_000, **kw):
+    return run_query(scene, QuerySettings(planner=planner, time_limit=30.0, max_checks=max_checks, seed=7, **kw))
 
 
 def assert_certified_escape(result, scene):
@@ -34,7 +36,7 @@ def test_sphere_cannot_pass_pins_narrower_than_its_diameter(planner):
 
 def test_sphere_escapes_pins_a_few_millimetres_wider_than_its_diameter():
     scene = sphere_four_pins(SPHERE_PIN_THRESHOLD + 0.002)
-    assert_certified_escape(query(scene, "RRT", time_limit=3.0), scene)
+    assert_certified_escape(query(scene, "RRT", max_checks=20_000), scene)
 
 
 @pytest.mark.parametrize("planner", ["RRTConnect", "RRT"])
@@ -45,19 +47,19 @@ def test_torus_cannot_slip_under_a_fingertip_lower_than_the_tube_diameter(planne
 
 def test_torus_slips_under_a_fingertip_higher_than_the_tube_diameter():
     scene = torus_finger(1.25 * 2 * TORUS_MINOR)
-    assert_certified_escape(query(scene, "RRT", time_limit=3.0), scene)
+    assert_certified_escape(query(scene, "RRT", max_checks=6_000), scene)
 
 
 @pytest.mark.parametrize("gap", [0.0, 0.01, 0.03])
 def test_two_finite_parallel_plates_never_cage_a_sphere(gap):
     scene = parallel_plates(gap)
-    assert_certified_escape(query(scene, "RRTConnect", time_limit=6.0), scene)
+    assert_certified_escape(query(scene, "RRTConnect", max_checks=5_000), scene)
 
 
 def test_certification_catches_a_tunnel_through_thin_walls():
     # A sphere in a closed box of 1 mm walls has no escape; at a 200 mm
     # resolution the planner's motion checks step straight through the walls.
-    result = query(closed_box(), "RRT", time_limit=2.0, resolution=0.2)
+    result = query(closed_box(), "RRT", max_checks=200_000, resolution=0.2)
     assert result.tunnels_caught >= 1
     assert result.verdict in (Verdict.UNCERTIFIED, Verdict.NO_ESCAPE_FOUND)
     assert result.attempts >= 2  # planning went on at a finer resolution

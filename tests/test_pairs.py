@@ -151,6 +151,15 @@ def cages(write_config, pose="{position: [0, 0, 0]}"):
     return {c.name: c for c in load_config(write_config(CAGES.replace("POSE", pose))).cages}
 
 
+#: Validity-check budgets of the queries expected to find no escape: about what one second of planning gave each
+#: planner on these cages (KPIECE1 makes far fewer checks per second here). The time limit only caps a slow machine.
+CAGED_CHECKS = {"RRT": 50_000, "RRTConnect": 100_000, "KPIECE1": 5_000}
+
+
+def caged_settings(planner, seed):
+    return QuerySettings(planner=planner, time_limit=30.0, max_checks=CAGED_CHECKS[planner], seed=seed)
+
+
 def test_effectors_touch_their_elements_at_contact_separation_for_any_pose(write_config):
     still, moved = cages(write_config), cages(write_config, MOVED)
     for name, cage in moved.items():
@@ -174,9 +183,13 @@ def test_cup_on_cone_apex_is_caged_at_contact_and_escapes_above(write_config):
     contact = cage.family.contact_separation
     assert contact == pytest.approx(0.1, abs=1e-6)  # the cup sits on the apex: the pair's length
     for planner in ("RRT", "RRTConnect"):
-        result = run_query(cage.family.scene(contact), QuerySettings(planner=planner, time_limit=1.0, seed=4))
+        # the start lies in a thin slab: half of the budget goes to the planar planner, which checks slowly
+        settings = QuerySettings(planner=planner, time_limit=30.0, max_checks=40_000, seed=4)
+        result = run_query(cage.family.scene(contact), settings)
         assert result.verdict is Verdict.NO_ESCAPE_FOUND
-    above = run_query(cage.family.scene(contact + 0.05), QuerySettings(planner="RRT", time_limit=3.0, seed=4))
+    above = run_query(
+        cage.family.scene(contact + 0.05), QuerySettings(planner="RRT", time_limit=30.0, max_checks=15_000, seed=4)
+    )
     assert above.verdict is Verdict.ESCAPED  # escape_min > contact_separation
 
 
@@ -186,7 +199,7 @@ def test_no_escape_below_the_analytic_cup_bound(write_config):
     assert family.contact_separation == pytest.approx(0.14, abs=1e-6)
     assert bound == pytest.approx(cup_pair_caged_max(0.14, 0.03, 0.03), abs=1e-9)
     for planner in ("RRT", "RRTConnect", "KPIECE1"):
-        result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=5))
+        result = run_query(family.scene(bound - 0.002), caged_settings(planner, seed=5))
         assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner
 
 
@@ -203,7 +216,7 @@ def test_no_escape_below_the_analytic_cup_plate_bound(write_config):
     assert bound == pytest.approx(0.03 + 0.06, abs=1e-6)  # rho + the base's inradius (< its 65 mm height)
     assert family.contact_separation < bound
     for planner in ("RRT", "RRTConnect", "KPIECE1"):
-        result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=6))
+        result = run_query(family.scene(bound - 0.002), caged_settings(planner, seed=6))
         assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner
 
 
@@ -284,7 +297,7 @@ def test_no_escape_below_the_edge_edge_bound_and_a_lift_escape_above_contact_plu
     family = cages(write_config, MOVED)["ee-long"].family
     bound = family.analytic["analytic_caged_max"]
     for planner in ("RRT", "RRTConnect", "KPIECE1"):
-        result = run_query(family.scene(bound - 0.002), QuerySettings(planner=planner, time_limit=1.0, seed=7))
+        result = run_query(family.scene(bound - 0.002), caged_settings(planner, seed=7))
         assert result.verdict is Verdict.NO_ESCAPE_FOUND, planner
     # The bound is not the threshold: once s > contact + R, lifting edge 1 over its rim frees the object.
     for separation, certified in ((family.contact_separation + TROUGH_RADIUS + 0.003, True), (bound - 0.002, False)):
@@ -295,6 +308,6 @@ def test_no_escape_below_the_edge_edge_bound_and_a_lift_escape_above_contact_plu
     # the probes find that escape by themselves, although the window for the lift is a third of a planning step
     lifted = run_query(
         family.scene(family.contact_separation + TROUGH_RADIUS + 0.002),
-        QuerySettings(planner="RRT", time_limit=0.2, seed=7, probes=True),
+        QuerySettings(planner="RRT", time_limit=30.0, max_checks=10_000, seed=7, probes=True),
     )
     assert lifted.verdict is Verdict.ESCAPED and lifted.found_by is Finder.PROBE, lifted.message

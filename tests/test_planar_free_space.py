@@ -416,7 +416,10 @@ def _message(call, *args):
 
 
 def test_error_messages():
-    assert _message(t_shape, 20, 10, 30, 30) == "t_shape: stem_width must be < bar_width, got stem_width=30 and bar_width=20"
+    assert (
+        _message(t_shape, 20, 10, 30, 30)
+        == "t_shape: stem_width must be < bar_width, got stem_width=30 and bar_width=20"
+    )
     assert _message(rectangle, -1, 2) == "rectangle: width must be a finite number > 0, got -1"
     assert _message(triangle, 1, 2, 3) == (
         "triangle: each side must be < the sum of the other two (triangle inequality), got a=1, b=2 and c=3"

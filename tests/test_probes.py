@@ -47,14 +47,14 @@ def test_sphere_slides_out_between_two_pins_iff_the_gap_exceeds_its_diameter(off
 def test_probe_escape_is_reported_as_found_by_the_probe_and_planning_is_skipped():
     scene = sphere_four_pins(SPHERE_PIN_THRESHOLD + 0.002)
     scene = Scene(scene.object, scene.effectors, scene.environment, scene.separation, probe_axes=(DIAGONAL,))
-    result = run_query(scene, QuerySettings(planner="RRT", time_limit=1.0, seed=2, probes=True))
+    result = run_query(scene, QuerySettings(planner="RRT", time_limit=30.0, max_checks=2_500, seed=2, probes=True))
     assert result.verdict is Verdict.ESCAPED
     assert result.found_by is Finder.PROBE
     assert result.plan_time_s == 0.0 and result.attempts == 0
     assert np.allclose(result.path[-1, :2] / np.linalg.norm(result.path[-1, :2]), DIAGONAL[:2])
     below = sphere_four_pins(SPHERE_PIN_THRESHOLD - 0.0015)
     below = Scene(below.object, below.effectors, below.environment, below.separation, probe_axes=(DIAGONAL,))
-    caged = run_query(below, QuerySettings(planner="RRT", time_limit=0.3, seed=2, probes=True))
+    caged = run_query(below, QuerySettings(planner="RRT", time_limit=30.0, max_checks=30_000, seed=2, probes=True))
     assert caged.verdict is Verdict.NO_ESCAPE_FOUND and caged.found_by is None
 
 

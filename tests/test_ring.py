@@ -64,7 +64,7 @@ def test_real_scan_through_holes():
 
 RING_CAGE = f"""
 units: m
-planner: {{name: [RRT, RRTConnect], time_limit: 1.0, trials: 2, seed: 3}}
+planner: {{name: [RRT, RRTConnect], time_limit: 30.0, checks: 40000, trials: 2, seed: 3}}
 objects:
   ring: {{primitive: {{type: torus, major_radius: 0.04, minor_radius: 0.008}}}}
   scissors: {{mesh: {OBJECTS / "scissors_open.stl"}}}
@@ -95,7 +95,7 @@ def test_parametric_scissors_no_escape_below_the_thinnest_band(write_config, pla
     config = load_config(write_config(RING_CAGE.replace("object: ring", "object: scissors")))
     family = config.cages[0].family
     below = family.analytic["analytic_escape_lower"] - 0.001
-    result = run_query(family.scene(below), QuerySettings(planner=planner, time_limit=1.0, seed=2))
+    result = run_query(family.scene(below), QuerySettings(planner=planner, time_limit=30.0, max_checks=60_000, seed=2))
     assert result.verdict is Verdict.NO_ESCAPE_FOUND
 
 
@@ -104,7 +104,7 @@ def test_parametric_scissors_escape_well_above_the_thickest_band(write_config):
     family = config.cages[0].family
     assert len(family.fingers) == 2
     above = family.analytic["band_thickest"] + 0.003
-    result = run_query(family.scene(above), QuerySettings(planner="RRT", time_limit=3.0, seed=2))
+    result = run_query(family.scene(above), QuerySettings(planner="RRT", time_limit=30.0, max_checks=8_000, seed=2))
     assert result.verdict is Verdict.ESCAPED
 
 
@@ -151,7 +151,9 @@ def test_spread_mode_closes_the_fingers_at_a_fixed_tip_height(write_config):
     assert np.linalg.norm(fingers[0] - fingers[1]) == pytest.approx(contact + 0.001)
     # the tip stays below the 6 mm band: no escape anywhere along the closing motion
     for spread in (contact + 0.001, hole_spread):
-        result = run_query(family.scene(spread), QuerySettings(planner="RRT", time_limit=1.0, seed=3))
+        result = run_query(
+            family.scene(spread), QuerySettings(planner="RRT", time_limit=30.0, max_checks=80_000, seed=3)
+        )
         assert result.verdict is Verdict.NO_ESCAPE_FOUND
 
 

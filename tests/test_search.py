@@ -18,8 +18,17 @@ def fake_cage(search="sweep"):
 def rows_for(verdicts: dict):
     return [
         QueryRow(
-            cage="c", object="o", separation=s, trial=k, seed=1 + k, planner="RRT", verdict=v,
-            time_s=0.5, margin=1e-5, contact_tolerance=2e-5, resolution=1e-3,
+            cage="c",
+            object="o",
+            separation=s,
+            trial=k,
+            seed=1 + k,
+            planner="RRT",
+            verdict=v,
+            time_s=0.5,
+            margin=1e-5,
+            contact_tolerance=2e-5,
+            resolution=1e-3,
         )  # fmt: skip
         for s, vs in verdicts.items()
         for k, v in enumerate(vs)

@@ -44,11 +44,14 @@ def test_soft_contact_is_lost_where_the_sleeves_leave_the_ball(write_config):
 def test_escape_queries_see_only_the_rigid_parts(write_config):
     family = soft_cage(write_config).family
     # rigid pins 1 mm too close for the ball, even before counting the sleeves: caged
-    caged = run_query(family.scene(RIGID_THRESHOLD - 1.0), QuerySettings(planner="RRT", time_limit=0.5, seed=3))
+    caged = run_query(
+        family.scene(RIGID_THRESHOLD - 1.0), QuerySettings(planner="RRT", time_limit=30.0, max_checks=60_000, seed=3)
+    )
     assert caged.verdict is Verdict.NO_ESCAPE_FOUND
     # rigid gap 2.8 mm wider than the ball, sleeves' gap 2.8 mm narrower: the ball squeezes through the soft parts
     squeeze = run_query(
-        family.scene(RIGID_THRESHOLD + 2.0), QuerySettings(planner="RRT", time_limit=0.5, seed=3, probes=True)
+        family.scene(RIGID_THRESHOLD + 2.0),
+        QuerySettings(planner="RRT", time_limit=30.0, max_checks=4_000, seed=3, probes=True),
     )
     assert squeeze.verdict is Verdict.ESCAPED, squeeze.message
 

@@ -18,6 +18,7 @@ from .custom import CustomCageType, SoftCageType
 from .four_pin import FourPinCageType
 from .pairs import PairCageType
 from .ring import RingCageType
+from .robots import RobotsCageType
 
 __all__ = ["CAGE_TYPES", "CageParams", "CageType", "build_cage", "build_error"]
 
@@ -32,6 +33,7 @@ CAGE_TYPES: dict[str, CageType] = {
         PairCageType("vertex-face"),
         PairCageType("edge-edge"),
         FourPinCageType(),
+        RobotsCageType(),
     )
 }
 

@@ -337,8 +337,8 @@ class _FreeSets:
         margin = reach + oracle.r_max  # any margin > 0 keeps every obstacle off the box's boundary
         self.box = shapely.box(*(pts.min(axis=0) - margin), *(pts.max(axis=0) + margin))
 
-    def at(self, theta: float):
-        """Free set (Polygon or MultiPolygon) of the slice at yaw ``theta``."""
+    def obstacles(self, theta: float):
+        """Union of the slice's polygonal C-obstacles at yaw ``theta`` (a Polygon or MultiPolygon), or None if none."""
         c, s = math.cos(theta), math.sin(theta)
         rot_t = np.array([[c, s], [-s, c]])  # row vectors: xy @ R^T
         obstacles = []
@@ -346,7 +346,12 @@ class _FreeSets:
             rotated = shapely.transform(shape, lambda xy, r=rot_t: xy @ r)
             for centre in centres:
                 obstacles.append(shapely.transform(rotated, lambda xy, o=centre: xy + o))
-        return self.box.difference(shapely.union_all(obstacles)) if obstacles else self.box
+        return shapely.union_all(obstacles) if obstacles else None
+
+    def at(self, theta: float):
+        """Free set (Polygon or MultiPolygon) of the slice at yaw ``theta``."""
+        union = self.obstacles(theta)
+        return self.box if union is None else self.box.difference(union)
 
 
 class _Oracle:
@@ -604,3 +609,317 @@ def escape_threshold(
     upper = bisect_transition(lambda s: verdict(s, strict=True) is not PlanarVerdict.ESCAPES, lower, hi_f, tol_f).fails
     log.debug("%s: bracket [%.6g, %.6g] after %d searches", func, lower, upper, count)
     return OracleThreshold(lower=lower, upper=upper, evaluations=count)
+
+
+# --------------------------------------------------------------------------- soft hold
+
+
+class HoldVerdict(enum.Enum):
+    """What :func:`soft_hold` proved about the soft discs holding the object in its rigid cage."""
+
+    HELD = "held"  #: the rigid discs cage the object and every pose of the cage touches a soft disc
+    LOOSE = "loose"  #: a pose of the start's component touches no soft disc (``witness``)
+    ESCAPES = "escapes"  #: the rigid discs do not cage the object (a strict escape)
+    UNDECIDED = "undecided"  #: the bracket proves none of the above
+
+
+@dataclass(frozen=True)
+class SoftHoldResult:
+    """The result of :func:`soft_hold`.
+
+    Attributes
+    ----------
+    verdict : HoldVerdict
+    witness : (3,) tuple of float or None
+        ``(x, y, yaw)`` of a pose proven to lie in the start's component of
+        the rigid free space with every rigid disc at least ``r + epsilon``
+        and every soft disc at least ``r_s + epsilon`` away (strictly more, up
+        to rounding), when the verdict is LOOSE; the yaw is a slice yaw,
+        unwrapped from the start's. None otherwise.
+    strict : SliceSearch
+        The strict rigid search over the start's whole component: ESCAPES
+        proves an escape (then it stopped there), CAGED means the component
+        was exhausted, START_BLOCKED that the start is within the margin of a
+        rigid disc (no witness can then be found).
+    lenient : SliceSearch or None
+        The lenient rigid search over the start's whole component: CAGED
+        proves the cage. None when it was not run (strict proved an escape).
+    epsilon : float
+        Rotation error ``2 R_max sin(yaw_step / 2)``.
+    yaw_step : float
+        The slice spacing used, ``2π / n`` (radians).
+    """
+
+    verdict: HoldVerdict
+    witness: tuple[float, float, float] | None
+    strict: SliceSearch
+    lenient: SliceSearch | None
+    epsilon: float
+    yaw_step: float
+
+
+#: Vertices of a cached offset closer than this (relative to its extent) are merged by :func:`_clean_sets`.
+REPEATED_POINT_TOL = 1e-12
+
+
+def _clean_sets(sets: _FreeSets) -> _FreeSets:
+    """Merge the (near-)repeated vertices of a free set's cached offsets, in place.
+
+    The inscribed offsets (``contain=False``) can carry edges of length
+    ~1e-16, where a vertex polygon's corner lands on an edge rectangle's;
+    rotated into some slices they make the outline self-intersect and GEOS
+    raises a TopologyException in the union (seen with a 24-gon at a few
+    yaws). Merging vertices closer than ``REPEATED_POINT_TOL`` times the
+    offset's extent moves the boundary by rounding amounts only.
+    """
+    cleaned = []
+    for shape, centres in sets.shapes:
+        xy = shapely.get_coordinates(shape)
+        extent = float(np.abs(xy).max()) if len(xy) else 0.0
+        cleaned.append((shapely.remove_repeated_points(shape, REPEATED_POINT_TOL * (1.0 + extent)), centres))
+    sets.shapes = cleaned
+    return sets
+
+
+def _explore(oracle: _Oracle, start, discs: list[Disc], step: float, strict: bool, visit) -> SliceSearch:
+    """Breadth-first search of the start's whole component (all yaws, with wrap-around).
+
+    ``visit(k, m, geometry)`` is called once per reached node (``k`` its slice
+    index in ``0..n-1``, yaw ``θ_k = yaw0 + k Δ``; ``m`` the unwrapped slice
+    step, yaw ``yaw0 + m Δ``). The search stops at the first outer node
+    (verdict ESCAPES, with its chain) and otherwise exhausts the component
+    (verdict CAGED).
+    """
+    x0, y0, yaw0 = start
+    n, delta = _slicing(step)
+    sets = _clean_sets(_FreeSets(oracle, discs, delta, strict, (x0, y0)))
+    box_ring = sets.box.exterior
+    cache: dict[int, _Slice] = {}
+
+    def get(m: int) -> _Slice:
+        k = m % n
+        if k not in cache:
+            free = sets.at(yaw0 + k * delta)
+            polys = [g for g in getattr(free, "geoms", [free]) if isinstance(g, Polygon) and not g.is_empty]
+            nodes = _merge_touching(polys)
+            cache[k] = _Slice(nodes=nodes, outer=[bool(g.intersects(box_ring)) for g in nodes])
+        return cache[k]
+
+    def result(verdict, chain=()):
+        turn = max((abs(yaw - yaw0) for _, yaw in chain), default=0.0)
+        return SliceSearch(verdict=verdict, slices_built=len(cache), max_turn=turn, chain=tuple(chain))
+
+    first = get(0)
+    here = Point(x0, y0)
+    start_node = next((i for i, g in enumerate(first.nodes) if g.covers(here)), None)
+    if start_node is None:
+        return result(PlanarVerdict.START_BLOCKED)
+    parent: dict[tuple[int, int], tuple[tuple[int, int] | None, int]] = {(0, start_node): (None, 0)}
+    queue = deque([(0, start_node)])
+    found = (0, start_node) if first.outer[start_node] else None
+    if found is None:
+        visit(0, 0, first.nodes[start_node])
+    while queue and found is None:
+        key = queue.popleft()
+        k, i = key
+        m = parent[key][1]
+        geom = cache[k].nodes[i]
+        for dm in (1, -1):
+            m2 = m + dm
+            nxt = get(m2)
+            k2 = m2 % n
+            for j, other in enumerate(nxt.nodes):
+                key2 = (k2, j)
+                if key2 in parent or not geom.intersects(other):
+                    continue
+                parent[key2] = (key, m2)
+                if nxt.outer[j]:
+                    found = key2
+                    break
+                visit(k2, m2, other)
+                queue.append(key2)
+            if found is not None:
+                break
+    if found is None:
+        return result(PlanarVerdict.CAGED)
+    chain = []
+    key = found
+    while key is not None:
+        back, m = parent[key]
+        chain.append((m % n, yaw0 + m * delta))
+        key = back
+    return result(PlanarVerdict.ESCAPES, chain[::-1])
+
+
+class _SoftObstacles:
+    """One variant's soft C-obstacles per slice index, computed lazily and cached (None: no obstacle)."""
+
+    def __init__(self, sets: _FreeSets, yaw0: float, delta: float):
+        self.sets, self.yaw0, self.delta = sets, yaw0, delta
+        self.cache: dict[int, object] = {}
+
+    def at(self, k: int):
+        if k not in self.cache:
+            self.cache[k] = self.sets.obstacles(self.yaw0 + k * self.delta)
+        return self.cache[k]
+
+
+def soft_hold(
+    polygon: Polygon,
+    start,
+    rigid_discs: Sequence[Disc],
+    soft_discs: Sequence[Disc],
+    *,
+    yaw_step: float = math.radians(0.5),
+    quad_segs: int = 32,
+) -> SoftHoldResult:
+    r"""Whether soft discs hold the object wherever it can go inside the cage of the rigid discs, exactly.
+
+    The question. Let ``C`` be the start's connected component of the free
+    space of the *rigid* discs (all poses ``(x, y, yaw)`` reachable from the
+    start without overlapping a rigid disc's interior). A pose is *loose*
+    when the object overlaps no soft disc's interior, i.e.
+    ``dist(c, t + R(θ)P) >= r_s`` for every soft disc ``D(c, r_s)``: there a
+    soft layer (a soft disc taken as rigid, usually at a rigid disc's centre
+    with a larger radius) does not press on it. The soft parts *hold* the
+    object when ``C`` is bounded and contains no loose pose.
+
+    Method. Both rigid searches of :func:`planar_escape` are run over the
+    start's whole component (they do not stop before exhausting it unless
+    they reach the outer component), and every reached node (a component of
+    a yaw slice ``θ_k``) is compared with the same variant's C-obstacles of
+    the soft discs in that slice.
+
+    LOOSE is proven from the strict side. A point ``t`` of a strict node
+    reached from the start's is a real pose ``(t, θ_k)`` of ``C`` (the strict
+    lemma of the module docstring: the chain of intersecting strict
+    components is a real motion). If ``t`` also lies outside the strict soft
+    obstacles ``c + R(θ_k) U_out(r_s + ε)`` (which contain the closed
+    offsets), then ``dist(c, t + R(θ_k)P) > r_s + ε`` for every soft disc:
+    the pose is loose, with margin ε (and stays loose over ``[θ_k - Δ, θ_k + Δ]``).
+    The witness is a point inside the largest such region.
+
+    HELD is proven from the lenient side. (a) Every pose ``(t, θ)`` of ``C``
+    has, for some slice ``k`` with ``|θ - θ_k| < Δ``, its translation ``t`` in a
+    lenient node of slice ``k`` reached by the lenient search: the lenient
+    lemma of the module docstring, applied to a path from the start to
+    ``(t, θ)`` instead of to the box. (b) If ``(t, θ)`` is loose, then for
+    that (as for any) ``k`` with ``|θ - θ_k| <= Δ``,
+    ``dist(c, t + R(θ_k)P) >= r_s - ε``: ``t`` is outside the open offset of
+    radius ``r_s - ε`` and so not in the interior of the inscribed enclosure
+    ``c + R(θ_k) U_in(r_s - ε)`` (a soft disc with ``r_s <= ε`` is dropped,
+    which only enlarges the loose set). Hence if every reached lenient node
+    lies in the *interior* of its slice's lenient soft obstacles (shapely's
+    ``contains_properly``: no common boundary point), no pose of ``C`` is
+    loose; and if the lenient search does not reach the outer component,
+    ``C`` is bounded. Both over-approximations point the same way: the
+    lenient component contains ``C``'s slices and the complement of the
+    eroded soft obstacles contains the loose poses' slices, so an empty
+    intersection of the two over-approximations is a proof.
+
+    ESCAPES: the strict rigid search reached the outer component (the rigid
+    discs do not cage the object; looseness is then moot). Otherwise, LOOSE
+    when a witness was found (whether or not the cage is proven: see
+    ``lenient``), HELD when the lenient argument succeeds, UNDECIDED when
+    neither side decides (a loose region thinner than the bracket, or an
+    uncertain cage). Not accounted for, as in :func:`planar_escape`:
+    floating-point rounding of the overlays, and the null set of poses at
+    exactly the eroded distance that are interior to ``U_in``.
+
+    Parameters
+    ----------
+    polygon : shapely.geometry.Polygon
+        The object in its frame; its reference point is the origin.
+    start : (3,) float
+        ``(x, y, yaw)`` of the start pose (yaw in radians); it must not
+        overlap a rigid disc.
+    rigid_discs : sequence of Disc
+        The rigid parts: the obstacles of the cage.
+    soft_discs : sequence of Disc
+        The soft parts taken as rigid discs (e.g. the rigid discs' centres
+        with the soft radius). They are not obstacles: they only decide which
+        poses are loose.
+    yaw_step : float
+        Requested slice spacing in (0, π/4] radians; the spacing used is
+        ``2π / ceil(2π / yaw_step)``.
+    quad_segs : int
+        Segments per quarter circle of the polygonal disc enclosures (>= 1).
+
+    Returns
+    -------
+    SoftHoldResult
+
+    Raises
+    ------
+    CageplanError
+        For an invalid polygon, start, disc or setting, or a start pose that
+        overlaps a rigid disc (lenient START_BLOCKED proves it).
+    """
+    func = "soft_hold"
+    polygon = _check_polygon(func, polygon)
+    start = _check_start(func, start)
+    rigid = _check_discs(func, rigid_discs)
+    soft = _check_discs(f"{func}: soft", soft_discs)
+    step, quad_segs, _ = _check_settings(func, yaw_step, quad_segs, None)
+    oracle = _Oracle(polygon, quad_segs)
+    _, delta = _slicing(step)
+    eps = 2 * oracle.r_max * math.sin(delta / 2)
+    anchor = (start[0], start[1])
+
+    # strict side: a loose region in a reached strict node is a proven loose pose
+    strict_soft = _SoftObstacles(_clean_sets(_FreeSets(oracle, soft, delta, True, anchor)), start[2], delta)
+    witness: list[tuple[float, float, float]] = []
+
+    def look_for_witness(k: int, m: int, node) -> None:
+        if witness:
+            return
+        union = strict_soft.at(k)
+        loose = node if union is None else node.difference(union)
+        parts = [g for g in getattr(loose, "geoms", [loose]) if isinstance(g, Polygon) and g.area > 0]
+        if parts:
+            point = max(parts, key=lambda g: g.area).representative_point()
+            witness.append((float(point.x), float(point.y), float(start[2] + m * delta)))
+
+    strict = _explore(oracle, start, rigid, step, True, look_for_witness)
+    lenient = None
+    if strict.verdict is PlanarVerdict.ESCAPES:
+        verdict = HoldVerdict.ESCAPES
+    else:
+        # lenient side: every reached node must lie inside the eroded soft obstacles, boundary excluded
+        lenient_soft = _SoftObstacles(_clean_sets(_FreeSets(oracle, soft, delta, False, anchor)), start[2], delta)
+        unheld: list[int] = []
+
+        def check_held(k: int, m: int, node) -> None:
+            if unheld or witness:  # HELD is already out of reach
+                return
+            union = lenient_soft.at(k)
+            if union is None or not shapely.contains_properly(union, node):
+                unheld.append(k)
+
+        lenient = _explore(oracle, start, rigid, step, False, check_held)
+        if lenient.verdict is PlanarVerdict.START_BLOCKED:
+            raise CageplanError(f"{func}: the start pose must not overlap a rigid disc, got {start!r} overlapping one")
+        if witness:
+            verdict = HoldVerdict.LOOSE
+        elif lenient.verdict is PlanarVerdict.CAGED and not unheld:
+            verdict = HoldVerdict.HELD
+        else:
+            verdict = HoldVerdict.UNDECIDED
+    log.debug(
+        "%s: %s; strict %s (%d slices), lenient %s (%d slices), eps %.3g",
+        func,
+        verdict.value,
+        strict.verdict.value,
+        strict.slices_built,
+        lenient.verdict.value if lenient else "-",
+        lenient.slices_built if lenient else 0,
+        eps,
+    )
+    return SoftHoldResult(
+        verdict=verdict,
+        witness=witness[0] if witness and verdict is HoldVerdict.LOOSE else None,
+        strict=strict,
+        lenient=lenient,
+        epsilon=eps,
+        yaw_step=delta,
+    )

@@ -456,3 +456,60 @@ def mesh_footprint(mesh) -> Polygon:
         )
     log.debug("mesh footprint: %d of %d faces, area %.6g", int(keep.sum()), len(faces), parts[0].area)
     return orient(parts[0], 1.0)
+
+
+@dataclass(frozen=True)
+class Outline:
+    """A named planar outline as a config gives it, with the polygon it builds.
+
+    Attributes
+    ----------
+    kind : str
+        A key of :data:`OUTLINE_PARAMS` (``t_shape``, ``rectangle``...), ``vertices`` or ``footprint``.
+    params : tuple of (str, float) pairs
+        Its named dimensions (empty for ``vertices`` and ``footprint``).
+    polygon : shapely.geometry.Polygon
+        The outline, reference point at the origin.
+    chord_error : float
+        How far the polygon may lie inside the true curve (ellipses; 0 for polygons).
+    """
+
+    kind: str
+    params: tuple
+    polygon: Polygon
+    chord_error: float = 0.0
+
+    def param(self, name: str) -> float:
+        return dict(self.params)[name]
+
+
+#: Outline type -> (builder, its named dimensions in order).
+OUTLINE_PARAMS = {
+    "rectangle": (rectangle, ("width", "height")),
+    "triangle": (triangle, ("a", "b", "c")),
+    "ellipse": (ellipse, ("a", "b", "chord_error")),
+    "t_shape": (t_shape, ("bar_width", "bar_height", "stem_width", "stem_height")),
+    "l_shape": (l_shape, ("width", "height", "thickness")),
+    "h_shape": (h_shape, ("width", "height", "bar_thickness", "post_thickness")),
+    "u_shape": (u_shape, ("width", "height", "thickness")),
+    "cross_shape": (cross_shape, ("arm_length", "arm_width")),
+}
+
+
+def build_outline(kind: str, **dimensions) -> Outline:
+    """The outline of a parametric type of :data:`OUTLINE_PARAMS` (raises GeometryError on bad dimensions)."""
+    builder, names = OUTLINE_PARAMS[kind]
+    built = builder(*(dimensions[name] for name in names))
+    params = tuple((name, float(dimensions[name])) for name in names)
+    if isinstance(built, EllipsePolygon):
+        return Outline(kind, params, built.polygon, built.chord_error)
+    return Outline(kind, params, built)
+
+
+def prism(outline: Polygon, thickness: float):
+    """The outline extruded to a prism (trimesh), centred on z = 0: ``z`` from ``-thickness/2`` to ``thickness/2``."""
+    import trimesh
+
+    mesh = trimesh.creation.extrude_polygon(outline, thickness)
+    mesh.apply_translation([0.0, 0.0, -0.5 * thickness])
+    return mesh

@@ -156,64 +156,6 @@ def puzzle_config(puzzle: SlabPuzzle, mesh_file: Path, separation: dict, planner
     return {"units": "m", "objects": {"plate": {"mesh": str(mesh_file)}}, "cages": [cage]}
 
 
-def generated_puzzles(count: int, seed: int = 0) -> list:
-    """``count`` puzzles cycling through T, L, H, U and cross plates, with seeded dimensions, discs and yaw.
-
-    Dimensions are 30-50 mm overall with 6-12 mm arms; three discs of 8-14 mm
-    radius, about 120 degrees apart (± 20). Whether a puzzle cages at all, and
-    whether it needs a turn to escape, is for the oracle to say, not for the generator.
-    """
-    rng = np.random.default_rng(seed)
-    makers = (_t_plate, _l_plate, _h_plate, _u_plate, _cross_plate)
-    puzzles = []
-    for index in range(count):
-        maker = makers[index % len(makers)]
-        polygon, kind = maker(rng)
-        discs = 3
-        first = rng.uniform(0.0, 2.0 * math.pi)
-        jitter = rng.uniform(-1.0, 1.0, discs) * math.radians(20.0)
-        angles = tuple(float((first + 2.0 * math.pi * k / discs + jitter[k]) % (2.0 * math.pi)) for k in range(discs))
-        radius = float(np.round(rng.uniform(8.0, 14.0), 1)) * 1e-3
-        yaw = float(rng.uniform(0.0, 2.0 * math.pi))
-        outline = affinity.rotate(polygon, yaw, origin=(0.0, 0.0), use_radians=True)
-        puzzles.append(
-            SlabPuzzle(
-                name=f"{kind}-{index}",
-                polygon=polygon,
-                disc_radius=radius,
-                disc_angles=angles,
-                disc_offsets=touching_offsets(outline, angles, radius),
-                yaw=yaw,
-            )
-        )
-    return puzzles
-
-
-def _mm(rng, low: float, high: float) -> float:
-    return float(np.round(rng.uniform(low, high), 1)) * 1e-3
-
-
-def _t_plate(rng):
-    bar, arm = _mm(rng, 30, 50), _mm(rng, 6, 12)
-    return polygons.t_shape(bar, arm, _mm(rng, 6, 12), _mm(rng, 20, 40)), "T"
-
-
-def _l_plate(rng):
-    return polygons.l_shape(_mm(rng, 30, 50), _mm(rng, 30, 50), _mm(rng, 6, 12)), "L"
-
-
-def _h_plate(rng):
-    return polygons.h_shape(_mm(rng, 30, 50), _mm(rng, 30, 50), _mm(rng, 6, 10), _mm(rng, 6, 10)), "H"
-
-
-def _u_plate(rng):
-    return polygons.u_shape(_mm(rng, 30, 50), _mm(rng, 30, 50), _mm(rng, 6, 12)), "U"
-
-
-def _cross_plate(rng):
-    return polygons.cross_shape(_mm(rng, 30, 50), _mm(rng, 6, 12)), "cross"
-
-
 def _point(x: float, y: float):
     from shapely.geometry import Point
 
@@ -257,4 +199,12 @@ TURNING_PUZZLES = (
     PuzzleSpec("U", 0.025, (90.0, 240.0, 330.0)),
     PuzzleSpec("L", 0.025, (60.0, 180.0, 315.0)),
     PuzzleSpec("L", 0.020, (75.0, 180.0, 315.0)),
+)
+
+#: Caged puzzles of the H and the cross, whose escapes turn less than 45 degrees (no H or cross with three discs
+#: on rays 15 degrees apart needed more): they complete the bench's ten and the tests' five outlines.
+PLAIN_PUZZLES = (
+    PuzzleSpec("H", 0.015, (0.0, 90.0, 270.0)),
+    PuzzleSpec("H", 0.020, (0.0, 90.0, 270.0)),
+    PuzzleSpec("cross", 0.020, (45.0, 135.0, 225.0)),
 )
