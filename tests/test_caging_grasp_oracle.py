@@ -269,7 +269,7 @@ def test_eq2_is_conservative_by_sqrt3_over_2_in_the_formation():
     ``s √3/2 - 2 r_s >= t2``) and the stem clear of m and n
     (``s - 2 r_s >= t1``): by translation alone the T is loose from
     ``max{2 (t2 + 2 r_s) / √3, 2 r_s + t1} = 3.0022``. Measured at 0.25°:
-    held up to 2.9750, loose from 3.0301, around that bound (turning does not
+    held up to 2.9742, loose from 3.0304, around that bound (turning does not
     loosen it earlier); eq. (2)'s 2.6 is 0.866 of it.
     """
     shape, r, rs = TShape(4.0, 1.0, 1.0, 3.0), 0.5, 0.8

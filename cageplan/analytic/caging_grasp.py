@@ -55,7 +55,7 @@ from shapely.geometry import Point, Polygon
 from shapely.geometry.polygon import orient
 
 from ..errors import GeometryError
-from ..planar.polygons import _fmt, t_shape
+from ..planar.polygons import _fmt, _positive, t_shape
 
 log = logging.getLogger(__name__)
 
@@ -64,16 +64,6 @@ FORMATION_TOUCH_TOL = 1e-9
 
 #: Names of the robots, in the order :func:`t_shape_formation` returns them.
 ROBOTS = ("l", "m", "n")
-
-
-def _positive(func: str, name: str, value) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise GeometryError(f"{func}: {name} must be a finite number > 0, got {value!r}") from None
-    if not math.isfinite(number) or number <= 0:
-        raise GeometryError(f"{func}: {name} must be a finite number > 0, got {_fmt(number)}")
-    return number
 
 
 def _finite(func: str, name: str, value) -> float:

@@ -74,6 +74,10 @@ blocked while the true start is free (it is then within the margin of a
 disc). Not accounted for: floating-point rounding in the overlay operations
 (relative 1e-15 or so) and poses at exactly the eroded distance ``r - ε`` that
 are interior to ``U_in`` (a null set).
+
+:func:`soft_hold` runs both searches over the start's whole component and
+asks whether soft discs (taken as rigid) press on the object everywhere in
+it; its docstring gives the argument for each verdict.
 """
 
 from __future__ import annotations
@@ -273,6 +277,10 @@ def _check_settings(func: str, yaw_step, quad_segs, yaw_window) -> tuple[float, 
 # --------------------------------------------------------------------------- geometry
 
 
+#: Vertices of an offset closer than this (relative to its extent) are merged.
+REPEATED_POINT_TOL = 1e-12
+
+
 def _offset_polygon(polygon: Polygon, radius: float, quad_segs: int, contain: bool):
     """Polygonal enclosure of ``polygon ⊕ B̄(radius)``.
 
@@ -298,7 +306,12 @@ def _offset_polygon(polygon: Polygon, radius: float, quad_segs: int, contain: bo
         pieces.extend(shapely.polygons(np.stack([a + normal, b + normal, b - normal, a - normal], axis=1)))
         pieces.extend(shapely.polygons(xy[:, None, :] + unit[None, :, :]))
     # every piece touches the (connected) polygon, so this is one Polygon, possibly with holes
-    return shapely.union_all(pieces)
+    union = shapely.union_all(pieces)
+    # A vertex polygon's corner landing on an edge rectangle's leaves edges ~1e-16 long; turned into some slices
+    # they make the outline self-intersect and GEOS raises a TopologyException (seen with a 24-gon at a few
+    # yaws). Merging vertices that close moves the boundary by rounding amounts only.
+    extent = float(np.abs(shapely.get_coordinates(union)).max())
+    return shapely.remove_repeated_points(union, REPEATED_POINT_TOL * (1.0 + extent))
 
 
 @dataclass
@@ -658,29 +671,6 @@ class SoftHoldResult:
     yaw_step: float
 
 
-#: Vertices of a cached offset closer than this (relative to its extent) are merged by :func:`_clean_sets`.
-REPEATED_POINT_TOL = 1e-12
-
-
-def _clean_sets(sets: _FreeSets) -> _FreeSets:
-    """Merge the (near-)repeated vertices of a free set's cached offsets, in place.
-
-    The inscribed offsets (``contain=False``) can carry edges of length
-    ~1e-16, where a vertex polygon's corner lands on an edge rectangle's;
-    rotated into some slices they make the outline self-intersect and GEOS
-    raises a TopologyException in the union (seen with a 24-gon at a few
-    yaws). Merging vertices closer than ``REPEATED_POINT_TOL`` times the
-    offset's extent moves the boundary by rounding amounts only.
-    """
-    cleaned = []
-    for shape, centres in sets.shapes:
-        xy = shapely.get_coordinates(shape)
-        extent = float(np.abs(xy).max()) if len(xy) else 0.0
-        cleaned.append((shapely.remove_repeated_points(shape, REPEATED_POINT_TOL * (1.0 + extent)), centres))
-    sets.shapes = cleaned
-    return sets
-
-
 def _explore(oracle: _Oracle, start, discs: list[Disc], step: float, strict: bool, visit) -> SliceSearch:
     """Breadth-first search of the start's whole component (all yaws, with wrap-around).
 
@@ -692,7 +682,7 @@ def _explore(oracle: _Oracle, start, discs: list[Disc], step: float, strict: boo
     """
     x0, y0, yaw0 = start
     n, delta = _slicing(step)
-    sets = _clean_sets(_FreeSets(oracle, discs, delta, strict, (x0, y0)))
+    sets = _FreeSets(oracle, discs, delta, strict, (x0, y0))
     box_ring = sets.box.exterior
     cache: dict[int, _Slice] = {}
 
@@ -867,7 +857,7 @@ def soft_hold(
     anchor = (start[0], start[1])
 
     # strict side: a loose region in a reached strict node is a proven loose pose
-    strict_soft = _SoftObstacles(_clean_sets(_FreeSets(oracle, soft, delta, True, anchor)), start[2], delta)
+    strict_soft = _SoftObstacles(_FreeSets(oracle, soft, delta, True, anchor), start[2], delta)
     witness: list[tuple[float, float, float]] = []
 
     def look_for_witness(k: int, m: int, node) -> None:
@@ -886,7 +876,7 @@ def soft_hold(
         verdict = HoldVerdict.ESCAPES
     else:
         # lenient side: every reached node must lie inside the eroded soft obstacles, boundary excluded
-        lenient_soft = _SoftObstacles(_clean_sets(_FreeSets(oracle, soft, delta, False, anchor)), start[2], delta)
+        lenient_soft = _SoftObstacles(_FreeSets(oracle, soft, delta, False, anchor), start[2], delta)
         unheld: list[int] = []
 
         def check_held(k: int, m: int, node) -> None:

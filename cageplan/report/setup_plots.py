@@ -53,5 +53,47 @@ def plot_ring_setup(family, path: Path) -> Path:
     return path
 
 
+def plot_robots_setup(family, path: Path) -> Path:
+    """Top view of circular robots around an object: rigid cores filled, soft layers dashed, at two separations.
+
+    The left panel is at the contact separation, the right one a fifth of the object's size wider, so
+    the way the formation opens is visible.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..planar.polygons import mesh_footprint
+
+    mesh = family.object.shape.to_trimesh().copy()
+    mesh.apply_transform(family.object.pose)
+    outline = mesh_footprint(mesh)
+    size = float(np.ptp(np.asarray(outline.exterior.coords), axis=0).max())
+    contact = family.contact_separation or 0.0
+    radius = family.robot.param("radius")
+    figure, panels = plt.subplots(1, 2, figsize=(9, 4.2), dpi=110)
+    for axes, separation in zip(panels, (contact, contact + 0.2 * size)):
+        axes.fill(*outline.exterior.xy, color="0.75", zorder=1)
+        for interior in outline.interiors:
+            axes.fill(*interior.xy, color="white", zorder=2)
+        for index, xy in enumerate(family.robot_positions(separation)):
+            axes.add_patch(plt.Circle(xy, radius, color="tab:blue", alpha=0.8, zorder=3))
+            if family.soft_layer > 0:
+                soft = plt.Circle(xy, radius + family.soft_layer, fill=False, ls="--", color="tab:orange", zorder=3)
+                axes.add_patch(soft)
+            axes.annotate(f"{index + 1}", xy, color="white", ha="center", va="center", fontsize=8, zorder=4)
+        axes.set_aspect("equal")
+        axes.autoscale_view()
+        axes.set_title(f"s = {separation:.4g}" + (" (contact)" if separation == contact else ""), fontsize=9)
+        axes.grid(alpha=0.3)
+    figure.suptitle("robots: rigid cores (blue), soft layers (dashed), object (grey)", fontsize=9)
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)
+    plt.close(figure)
+    return path
+
+
 #: cage ``type:`` -> its set-up figure (types whose set-up is derived from geometry)
-SETUP_PLOTS = {"ring": plot_ring_setup}
+SETUP_PLOTS = {"ring": plot_ring_setup, "robots": plot_robots_setup}
