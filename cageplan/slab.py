@@ -185,7 +185,7 @@ def plan_planar_escape(
 
     L = problem.length_scale
     start = np.asarray(problem.start, dtype=np.float64)
-    z0, q0 = float(start[2]), quat_to_matrix(start[3:])
+    z0 = float(start[2])
     height = z0 - float(problem.center[2])
     ring = math.sqrt(max(problem.goal_radius**2 - height**2, 0.0))
     half = (ring + 0.25 * L) / L
@@ -203,9 +203,14 @@ def plan_planar_escape(
     clock = time.perf_counter
     is_valid = problem.is_valid
 
+    w0, x0, y0, k0 = (float(v) for v in start[3:])
+
     def lift(x: float, y: float, yaw: float) -> tuple:
-        turn = axis_angle_matrix(np.array([0.0, 0.0, 1.0]), yaw) @ q0
-        return np.array([x * L, y * L, z0]), matrix_to_quat(turn)
+        # the start orientation turned by yaw about the world vertical: q = (cos, 0, 0, sin)(yaw / 2) * q0,
+        # written out (numpy matrices per state cost more than the collision check they feed)
+        c, s = math.cos(0.5 * yaw), math.sin(0.5 * yaw)
+        quat = np.array([c * w0 - s * k0, c * x0 - s * y0, c * y0 + s * x0, c * k0 + s * w0])
+        return np.array([x * L, y * L, z0]), quat
 
     def validity(state) -> bool:
         counter[0] += 1
