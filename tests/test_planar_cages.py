@@ -158,3 +158,25 @@ def test_robot_config_errors(write_config):
         "cages[0].formation.positions[0]: robot 1 at (0, 0) overlaps object 'plate' at its start; "
         "expected every robot clear of the object at s = 0"
     ]
+
+
+def test_the_position_margin_is_the_displacement_the_t_conditions_survive(write_config):
+    from cageplan.analytic.caging_grasp import TShape, t_shape_rigid_condition, t_shape_soft_condition
+
+    tee = "{type: t_shape, bar_width: 0.110, bar_height: 0.025, stem_width: 0.025, stem_height: 0.075}"
+    lmn = "{positions: [[0.0, 0.05297], [-0.0327, -0.01243], [0.0327, -0.01243]]}"
+    family = load_config(write_config(robots_config(tee, lmn, "{r_rigid: 0.02, r_soft: 0.025}"))).cages[0].family
+    margin = family.analytic["position_margin"]
+    assert margin > 0
+    shape = TShape(0.110, 0.025, 0.025, 0.075)
+    l_xy, m_xy, n_xy = family.robot_positions(family.contact_separation)
+
+    def both_hold(e: float) -> bool:
+        # every pair pushed apart by 2e: the worst any displacement of e per robot can do to a distance
+        d = {k: float(np.linalg.norm(a - b)) + 2.0 * e for k, (a, b) in
+             {"lm": (l_xy, m_xy), "nl": (n_xy, l_xy), "mn": (m_xy, n_xy)}.items()}  # fmt: skip
+        return t_shape_rigid_condition(shape, 0.02, list(d.values())) and t_shape_soft_condition(
+            shape, 0.025, d["lm"], d["nl"], d["mn"]
+        )
+
+    assert both_hold(0.99 * margin) and not both_hold(1.01 * margin)

@@ -21,7 +21,9 @@ in x, y and yaw), but neither is required. A formation places the robots:
 touches the object, coming in from outside. For a T-shaped outline in a
 triangle formation the paper's sufficient conditions are reported beside the
 verdicts (:mod:`cageplan.analytic.caging_grasp`): ``condition_rigid`` (the
-largest side for which eq. 1 holds) and ``condition_soft`` (eq. 2).
+largest side for which eq. 1 holds), ``condition_soft`` (eq. 2) and
+``position_margin`` (the largest per-robot displacement that keeps both at the
+contact separation: every centre distance changes by at most twice it).
 """
 
 from __future__ import annotations
@@ -338,6 +340,8 @@ def _conditions(obj, family: RobotsFamily, params: RobotsParams) -> dict:
 
     conditions = {}
     scale = shape.W + shape.H
+    at_contact = distances(family.contact_separation or 0.0)
+    conditions["position_margin"] = _t_shape_margin(shape, params, at_contact)
     for key, holds in (("condition_rigid", rigid), ("condition_soft", soft if params.r_soft else None)):
         if holds is None or not holds(0.0):
             continue
@@ -345,3 +349,21 @@ def _conditions(obj, family: RobotsFamily, params: RobotsParams) -> dict:
         if bracket is not None:
             conditions[key] = bisect_transition(holds, bracket.holds, bracket.fails, 1e-9 * scale).fails
     return conditions
+
+
+def _t_shape_margin(shape, params: RobotsParams, d: dict) -> float:
+    """The paper's robustness claim, measured: the largest per-robot displacement ``e`` that keeps eq. (1) and (2).
+
+    Moving each robot by at most ``e`` changes every centre distance by at most ``2 e``, so both conditions survive
+    every such perturbation when ``2 e`` is below each condition's slack. Evaluated at the formation's contact
+    separation (where the squeeze ends); negative when a condition already fails there. Analytic, from the
+    conditions: a lower bound on the margin of the true cage and hold, which the conditions under-approximate.
+    """
+    from ..analytic.caging_grasp import t_shape_rigid_max_gap
+
+    rigid = t_shape_rigid_max_gap(shape, params.r_rigid) - (max(d.values()) - 2.0 * params.r_rigid)
+    slack = [rigid]
+    if params.r_soft is not None:
+        slack.append(shape.t2 - (max(d["lm"], d["nl"]) - 2.0 * params.r_soft))
+        slack.append(shape.t1 - (d["mn"] - 2.0 * params.r_soft))
+    return 0.5 * min(slack)
