@@ -16,6 +16,7 @@ from ..errors import ConfigError
 from .base import CageParams, CageType, build_error
 from .custom import CustomCageType, SoftCageType
 from .four_pin import FourPinCageType
+from .jaws import JawsCageType
 from .pairs import PairCageType
 from .ring import RingCageType
 from .robots import RobotsCageType
@@ -34,6 +35,7 @@ CAGE_TYPES: dict[str, CageType] = {
         PairCageType("edge-edge"),
         FourPinCageType(),
         RobotsCageType(),
+        JawsCageType(),
     )
 }
 

@@ -45,7 +45,9 @@ def plot_cage(summary, rows: list, path: Path) -> Path:
             label=f"soft_contact_max {summary.soft_contact_max:.4g}",
         )
     for name, value in summary.analytic.items():
-        if isinstance(value, (int, float)) and value == value:
+        # only the separations a reference predicts (analytic_*, condition_*); widths, margins and flags are not
+        is_separation = name.startswith(("analytic_", "condition_"))
+        if is_separation and isinstance(value, (int, float)) and not isinstance(value, bool) and value == value:
             axes.axvline(value, color="k", ls=":", lw=1, label=f"{name} {value:.4g}")
     axes.set_xlabel(f"separation s [{summary.units}]")
     axes.set_ylabel("query time [s]")

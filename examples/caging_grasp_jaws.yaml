@@ -1,0 +1,40 @@
+# Caging-based grasping with the four-jaw parallel gripper (Maeda et al.): a palm, a pair of inverted-F jaws
+# closing along x and a pair of cylindrical jaws closing along y, every link a rigid cylinder (radius 3 mm)
+# covered by a soft part (radius 6 mm). The gripper comes from above; each object hangs in free space at the
+# origin. s is the distance between the inverted-F posts' axes (cageplan/cages/jaws.py states the geometry).
+# - caged by the rigid parts: the escape queries see only the rigid links and the palm;
+# - held by the soft parts: soft_contact_max is where the soft parts of every jaw stop pressing on the object,
+#   grasp_max the largest caged separation at which no sampled pose inside the cage is loose.
+# For the ball the paper's sufficient conditions are reported beside the verdicts (cageplan/analytic/jaws.py):
+# condition_rigid = sqrt(2) (2R + 2r) = 65.05 mm (eq. 5, the gap between neighbouring posts reaches the ball's
+# diameter; escapes are certified from 65.2 mm), condition_soft = 2 (R + r_s) = 52 mm (eq. 6).
+units: m
+display_units: mm
+planner: {checks: 20000, time_limit: 30.0, trials: 1}
+definitions:
+  gripper: &gripper {count: 4, link_radius: 0.003, soft_radius: 0.006, finger_length: 0.02}
+  # the cylindrical jaws close at 3/4 of the inverted-F opening, as the cuboid is 30 mm deep and 40 mm wide
+  cuboid_gripper: &cuboid_gripper {count: 4, link_radius: 0.003, soft_radius: 0.006, finger_length: 0.02, opening_ratio: 0.75}
+  # longer fingers for the wider ring
+  ring_gripper: &ring_gripper {count: 4, link_radius: 0.003, soft_radius: 0.006, finger_length: 0.03}
+objects:
+  ball: {primitive: {type: sphere, radius: 0.02}}
+  cuboid: {primitive: {type: box, extents: [0.04, 0.03, 0.025]}}
+  ring: {primitive: {type: torus, major_radius: 0.02, minor_radius: 0.007}}
+cages:
+  - name: ball-four-jaw
+    type: jaws
+    object: ball
+    jaws: *gripper
+    separation: {start: 0.046, stop: 0.072, step: 0.002}
+  - name: cuboid-four-jaw
+    type: jaws
+    object: cuboid
+    jaws: *cuboid_gripper
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
+  # the ring lies flat; the fingers pass 3 mm below and above it (the default clearance, one link radius)
+  - name: ring-four-jaw
+    type: jaws
+    object: ring
+    jaws: *ring_gripper
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
