@@ -9,6 +9,7 @@ The local pool (:mod:`cageplan.runner`), the cluster's query servers
 from __future__ import annotations
 
 import logging
+import math
 from dataclasses import dataclass
 
 from .query import QuerySettings, Space, Verdict, run_query
@@ -43,6 +44,7 @@ class QueryJob:
     config_hash: str
     scene: object
     settings: QuerySettings
+    exact_hold: tuple | None = None  #: (polygon, start (x, y, yaw), rigid discs, soft discs) for the exact planar hold
 
     @property
     def key(self) -> tuple:
@@ -68,8 +70,35 @@ def jobs_for(cage, separation: float) -> list[QueryJob]:
             probes=cage.planner.probes and trial == 0,
             space=Space(cage.space),
         )
-        jobs.append(QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings))
+        exact = _exact_hold_problem(cage, separation) if trial == 0 else None
+        jobs.append(
+            QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings, exact)
+        )
     return jobs
+
+
+#: Yaw step of the exact planar soft hold (radians); its error is inside its HELD / LOOSE verdicts.
+EXACT_HOLD_YAW_STEP = math.radians(1.0)
+
+
+def _exact_hold_problem(cage, separation: float) -> tuple | None:
+    """The exact planar soft-hold question of a planar robots cage around a polygon, else ``None``."""
+    family = cage.family
+    outline = getattr(cage.object_spec, "outline", None)
+    if cage.space != "planar" or outline is None or not hasattr(family, "robot_positions") or family.soft_layer <= 0:
+        return None
+    from .planar.free_space import Disc
+
+    pose = cage.object_pose
+    start = (float(pose[0, 3]), float(pose[1, 3]), math.atan2(pose[1, 0], pose[0, 0]))
+    rigid = family.robot.param("radius")
+    centres = [tuple(map(float, p)) for p in family.robot_positions(separation)]
+    return (
+        outline.polygon,
+        start,
+        [Disc(c, rigid) for c in centres],
+        [Disc(c, rigid + family.soft_layer) for c in centres],
+    )
 
 
 def execute(job: QueryJob) -> QueryRow:
@@ -78,9 +107,12 @@ def execute(job: QueryJob) -> QueryRow:
 
     seed_process(job.seed)
     result = run_query(job.scene, job.settings)
-    hold = None
+    hold = exact = None
     if job.trial == 0 and result.verdict is Verdict.NO_ESCAPE_FOUND and has_soft_parts(job.scene):
-        hold = soft_hold(job.scene, job.settings, job.seed)
+        if job.exact_hold is not None:
+            exact = _exact_hold(job.exact_hold)
+        else:
+            hold = soft_hold(job.scene, job.settings, job.seed)
     return QueryRow(
         cage=job.cage,
         object=job.object,
@@ -111,6 +143,7 @@ def execute(job: QueryJob) -> QueryRow:
         slab=None if result.slab is None else result.slab.row(),
         soft_samples=None if hold is None else hold.samples,
         soft_loose=None if hold is None else hold.loose,
+        soft_exact=exact,
         config_hash=job.config_hash,
     )
 
@@ -121,3 +154,16 @@ def _execute_in_worker(job: QueryJob) -> QueryRow:
     except Exception as exc:  # a crash in one query must not lose the batch
         log.exception("query failed")
         raise RuntimeError(f"query {job.cage} s={job.separation} trial={job.trial} failed: {exc}") from None
+
+
+def _exact_hold(problem: tuple) -> str:
+    """The verdict of the exact planar soft hold, as its text (an undecidable start counts as undecided)."""
+    from .errors import CageplanError
+    from .planar.free_space import soft_hold as exact_soft_hold
+
+    polygon, start, rigid, soft = problem
+    try:
+        return exact_soft_hold(polygon, start, rigid, soft, yaw_step=EXACT_HOLD_YAW_STEP).verdict.value
+    except CageplanError as exc:  # the oracle's start overlaps a rigid disc by more than the contact tolerance
+        log.info("exact soft hold not decided: %s", exc)
+        return "undecided"

@@ -55,6 +55,9 @@ class QueryRow:
         Thin free space at the start (:meth:`cageplan.slab.Slab.row`).
     soft_samples, soft_loose : int or None
         Soft-hold sampling (:func:`cageplan.soft.soft_hold`).
+    soft_exact : str or None
+        The exact planar soft hold (``held``, ``loose``, ``undecided``; :func:`cageplan.planar.free_space.soft_hold`)
+        of a planar cage of circular robots around a polygon, which replaces the sampling there.
     config_hash : str
     """
 
@@ -85,6 +88,7 @@ class QueryRow:
     slab: dict | None = None
     soft_samples: int | None = None
     soft_loose: int | None = None
+    soft_exact: str | None = None
     config_hash: str = ""
 
     @property

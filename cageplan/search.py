@@ -189,8 +189,10 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     margins = [float(r.margin) for r in rows if r.margin is not None]
     contacts = [float(r.contact_tolerance) for r in rows if r.contact_tolerance is not None]
     resolutions = [float(r.resolution) for r in rows if r.resolution is not None]
-    held = {r.separation for r in rows if r.soft_samples and r.soft_loose == 0}
+    # the exact planar hold where it ran, else the sampled one (no loose sample)
+    held = {r.separation for r in rows if r.soft_exact == "held" or (r.soft_samples and r.soft_loose == 0)}
     holds = {r.separation: (int(r.soft_loose), int(r.soft_samples)) for r in rows if r.soft_samples is not None}
+    holds.update({r.separation: r.soft_exact for r in rows if r.soft_exact is not None})
     grasped = [s for s in caged if s in held]
     grasp_max = max(grasped) if grasped else None
     return CageSummary(

@@ -180,3 +180,19 @@ def test_the_position_margin_is_the_displacement_the_t_conditions_survive(write_
         )
 
     assert both_hold(0.99 * margin) and not both_hold(1.01 * margin)
+
+
+def test_a_planar_robots_batch_holds_by_the_exact_check(write_config, tmp_path):
+    """The paper's T with soft layers: the exact planar hold decides grasp_max (held at 4 mm, loose at 8 mm)."""
+    from cageplan.runner import Runner
+
+    tee = "{type: t_shape, bar_width: 0.110, bar_height: 0.025, stem_width: 0.025, stem_height: 0.075}"
+    lmn = "{positions: [[0.0, 0.05297], [-0.0327, -0.01243], [0.0327, -0.01243]]}"
+    text = robots_config(tee, lmn, "{r_rigid: 0.02, r_soft: 0.025}").replace("{values: [0.01]}", "{values: [0.004, 0.008]}")
+    (summary,), rows = Runner(load_config(write_config(text)), tmp_path / "out").run()
+    assert [(row.separation, row.verdict, row.soft_exact) for row in rows] == [
+        (0.004, Verdict.NO_ESCAPE_FOUND, "held"),
+        (0.008, Verdict.NO_ESCAPE_FOUND, "loose"),
+    ]
+    assert all(row.soft_samples is None for row in rows)  # the exact check replaces the sampling
+    assert summary.grasp_max == 0.004 and summary.caged_max == 0.008

@@ -166,13 +166,20 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
             lines.append(
                 f"Caging-based grasp: every soft layer presses on the object at its start up to `soft_contact_max` = "
                 f"{_md(s.soft_contact_max)}. `grasp_max` = {_md(s.grasp_max)} is the largest caged separation at which "
-                f"no pose sampled in the caged component was loose (evidence from samples, like `caged_max`)."
+                + (
+                    "the exact planar check proved every placement in the cage touched by a soft part."
+                    if any(isinstance(h, str) for h in s.soft_holds.values())
+                    else "no pose sampled in the caged component was loose (evidence from samples, like `caged_max`)."
+                )
             )
         if s.soft_holds:
-            lines += ["", f"| separation ({length.display}) | verdict | loose / sampled poses |", "|---|---|---|"]
+            lines += ["", f"| separation ({length.display}) | verdict | soft hold |", "|---|---|---|"]
             for sep, verdict in s.verdicts.items():
-                loose, samples = s.soft_holds.get(sep, (None, None))
-                cell = "—" if samples is None else f"{loose} / {samples}"
+                hold = s.soft_holds.get(sep)
+                if isinstance(hold, str):  # the exact planar check
+                    cell = f"exact: {hold}"
+                else:
+                    cell = "—" if hold is None else f"{hold[0]} loose / {hold[1]} sampled poses"
                 lines.append(f"| {shown(sep)} | {verdict.value} | {cell} |")
         else:
             lines += ["", f"| separation ({length.display}) | verdict |", "|---|---|"]
