@@ -95,5 +95,55 @@ def plot_robots_setup(family, path: Path) -> Path:
     return path
 
 
+def plot_scene_views(family, path: Path) -> Path:
+    """Top (x-y) and front (x-z) views of a cage at its contact separation: every body's triangles, filled.
+
+    Drawn straight from the scene's meshes, so the picture is what the queries check: the object grey,
+    rigid effectors blue, soft layers (drawn as the rigid core grown by the layer) orange, the environment light.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PolyCollection
+
+    separation = family.contact_separation or 0.0
+    scene = family.scene(separation)
+    bodies = [(scene.object, "0.55", 3)] + [(b, "tab:blue", 2) for b in scene.effectors]
+    bodies += [(b, "0.9", 1) for b in scene.environment]
+    figure, panels = plt.subplots(1, 2, figsize=(10, 4.4), dpi=110)
+    for axes, (i, j), title in zip(panels, ((0, 1), (0, 2)), ("top view (x, y)", "front view (x, z)")):
+        for body, colour, order in bodies:
+            mesh = body.shape.to_trimesh().copy()
+            mesh.apply_transform(body.pose)
+            triangles = mesh.vertices[mesh.faces][:, :, [i, j]]
+            if body.soft_layer > 0:  # the soft layer is every point within soft_layer of the rigid core
+                grown = body.shape.offset(body.soft_layer).to_trimesh().copy()
+                grown.apply_transform(body.pose)
+                soft = grown.vertices[grown.faces][:, :, [i, j]]
+                axes.add_collection(PolyCollection(soft, facecolor="tab:orange", edgecolor="none", alpha=0.25))
+            # seen from above, a palm covers its jaws: effectors translucent there
+            alpha = 0.35 if (i, j) == (0, 1) and order == 2 else 1.0
+            axes.add_collection(
+                PolyCollection(triangles, facecolor=colour, edgecolor="none", zorder=order, alpha=alpha)
+            )
+        object_mesh = scene.object.shape.to_trimesh().copy()
+        object_mesh.apply_transform(scene.object.pose)
+        low, high = object_mesh.bounds[:, [i, j]]
+        reach = 1.6 * float(max(high - low))
+        centre = 0.5 * (low + high)
+        axes.set_xlim(centre[0] - reach, centre[0] + reach)
+        axes.set_ylim(centre[1] - reach, centre[1] + reach)
+        axes.set_aspect("equal")
+        axes.set_title(f"{title}, s = {separation:.4g}", fontsize=9)
+        axes.grid(alpha=0.3)
+    figure.suptitle("object (grey), rigid effectors (blue), soft layers (orange)", fontsize=9)
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)
+    plt.close(figure)
+    return path
+
+
 #: cage ``type:`` -> its set-up figure (types whose set-up is derived from geometry)
-SETUP_PLOTS = {"ring": plot_ring_setup, "robots": plot_robots_setup}
+SETUP_PLOTS = {"ring": plot_ring_setup, "robots": plot_robots_setup, "jaws": plot_scene_views}
