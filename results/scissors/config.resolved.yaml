@@ -203,7 +203,7 @@ cages:
   - 0.062
   - 0.064
   tolerance: 0.000125
-  contact_separation: 0.055131874323498205
+  contact_separation: 0.05513190484107633
   planner:
     names:
     - RRT

@@ -1,0 +1,180 @@
+source: examples/caging_grasp_jaws.yaml
+units: m
+raw:
+  units: m
+  display_units: mm
+  planner:
+    checks: 20000
+    time_limit: 30.0
+    trials: 1
+  definitions:
+    gripper: &id001
+      count: 4
+      link_radius: 0.003
+      soft_radius: 0.006
+      finger_length: 0.02
+    cuboid_gripper: &id002
+      count: 4
+      link_radius: 0.003
+      soft_radius: 0.006
+      finger_length: 0.02
+      opening_ratio: 0.75
+    ring_gripper: &id003
+      count: 4
+      link_radius: 0.003
+      soft_radius: 0.006
+      finger_length: 0.03
+  objects:
+    ball:
+      primitive:
+        type: sphere
+        radius: 0.02
+    cuboid:
+      primitive:
+        type: box
+        extents:
+        - 0.04
+        - 0.03
+        - 0.025
+    ring:
+      primitive:
+        type: torus
+        major_radius: 0.02
+        minor_radius: 0.007
+  cages:
+  - name: ball-four-jaw
+    type: jaws
+    object: ball
+    jaws: *id001
+    separation:
+      start: 0.046
+      stop: 0.072
+      step: 0.002
+  - name: cuboid-four-jaw
+    type: jaws
+    object: cuboid
+    jaws: *id002
+    separation:
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+  - name: ring-four-jaw
+    type: jaws
+    object: ring
+    jaws: *id003
+    separation:
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+cages:
+- name: ball-four-jaw
+  type: jaws
+  object: ball
+  search: sweep
+  separations:
+  - 0.046
+  - 0.048
+  - 0.05
+  - 0.052
+  - 0.054
+  - 0.056
+  - 0.058
+  - 0.06
+  - 0.062
+  - 0.064
+  - 0.066
+  - 0.068
+  - 0.07
+  - 0.072
+  tolerance: 0.00040624999999999993
+  contact_separation: 0.046000001921803625
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 30df428c2d6fdf3d
+- name: cuboid-four-jaw
+  type: jaws
+  object: cuboid
+  search: sweep
+  separations:
+  - 0.047999557495
+  - 0.049999557495
+  - 0.051999557495
+  - 0.053999557495
+  - 0.055999557495
+  - 0.057999557495
+  - 0.059999557495
+  - 0.061999557495
+  - 0.063999557495
+  - 0.065999557495
+  - 0.067999557495
+  - 0.069999557495
+  - 0.071999557495
+  tolerance: 0.000375
+  contact_separation: 0.0479995574951175
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: e8e4ce823a5978b2
+- name: ring-four-jaw
+  type: jaws
+  object: ring
+  search: sweep
+  separations:
+  - 0.059999757405
+  - 0.061999757405
+  - 0.063999757405
+  - 0.065999757405
+  - 0.067999757405
+  - 0.069999757405
+  - 0.071999757405
+  - 0.073999757405
+  - 0.075999757405
+  - 0.077999757405
+  - 0.079999757405
+  - 0.081999757405
+  - 0.083999757405
+  tolerance: 0.000375
+  contact_separation: 0.059999757404769025
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 87b36d0496162294
