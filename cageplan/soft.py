@@ -121,12 +121,34 @@ def soft_contact_max(family, start: float = 0.0) -> float | None:
         compressions = soft_compressions(family.scene(separation))
         return bool(compressions) and min(compressions.values()) > 0.0
 
+    return contact_limit(pressed, start, scale, "soft layers")
+
+
+def contact_limit(pressed, start: float, scale: float, what: str) -> float | None:
+    """The largest separation from ``start`` at which ``pressed`` still holds (contact is lost once as s grows).
+
+    Doubling steps from ``start`` bracket the loss, bisection narrows it to ``CONTACT_TOLERANCE * scale``.
+
+    Parameters
+    ----------
+    pressed : callable float -> bool
+    start : float
+    scale : float
+        The object's radius.
+    what : str
+        What presses, for the warnings ("soft layers", "the jaws' soft parts").
+
+    Returns
+    -------
+    limit : float or None
+        ``None`` when nothing presses at ``start``, or contact is never lost within ``SEARCH_SPAN`` radii.
+    """
     if not pressed(start):
-        log.warning("soft layers do not all touch the object at separation %.6g: no caging-based grasp", start)
+        log.warning("%s do not all touch the object at separation %.6g: no caging-based grasp", what, start)
         return None
     bracket = step_until_fails(pressed, start, scale / 8.0, SEARCH_SPAN * scale, growth=2.0)
     if bracket is None:
-        log.warning("soft layers never leave the object as the effectors open; soft_contact_max undefined")
+        log.warning("%s never leave the object as the effectors open; soft_contact_max undefined", what)
         return None
     return bisect_transition(pressed, bracket.holds, bracket.fails, CONTACT_TOLERANCE * scale).holds
 

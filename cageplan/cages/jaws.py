@@ -542,7 +542,7 @@ def jaws_soft_contact_max(family: JawsFamily, start: float = 0.0, probe: ObjectP
     soft_contact_max : float or None
         ``None`` when some jaw does not press even at ``start``, or never lets go.
     """
-    from ..soft import CONTACT_TOLERANCE, SEARCH_SPAN
+    from ..soft import contact_limit
 
     probe = probe or ObjectProbe(family.object)
     scale = family.object.shape.bounding_center_radius()[1]
@@ -551,14 +551,7 @@ def jaws_soft_contact_max(family: JawsFamily, start: float = 0.0, probe: ObjectP
         jaws = jaw_compressions(family, separation, probe)
         return bool(jaws) and min(jaws.values()) > 0.0
 
-    if not pressed(start):
-        log.warning("the jaws' soft parts do not all touch the object at separation %.6g: no caging-based grasp", start)
-        return None
-    bracket = step_until_fails(pressed, start, scale / 8.0, SEARCH_SPAN * scale, growth=2.0)
-    if bracket is None:
-        log.warning("the jaws' soft parts never leave the object as the jaws open; soft_contact_max undefined")
-        return None
-    return bisect_transition(pressed, bracket.holds, bracket.fails, CONTACT_TOLERANCE * scale).holds
+    return contact_limit(pressed, start, scale, "the jaws' soft parts")
 
 
 def gripper_of(family: JawsFamily, soft_radius: float | None = None):
