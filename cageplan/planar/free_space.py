@@ -386,8 +386,16 @@ class _Oracle:
             self._offsets[key] = (shape, float(np.hypot(xy[:, 0], xy[:, 1]).max()))
         return self._offsets[key]
 
-    def search(self, start, discs: list[Disc], step: float, window: float | None, strict: bool) -> SliceSearch:
-        """One variant of the lazy breadth-first slice search."""
+    def search(
+        self, start, discs: list[Disc], step: float, window: float | None, strict: bool, visit=None
+    ) -> SliceSearch:
+        """One variant of the lazy breadth-first slice search.
+
+        ``visit(k, m, geometry)``, if given, is called once per reached node that is not outer (``k`` its slice
+        index in ``0..n-1``, yaw ``θ_k = yaw0 + k Δ``; ``m`` the unwrapped slice step, yaw ``yaw0 + m Δ``):
+        the soft-hold check looks at every node of a caged component that way. The search stops at the first
+        outer node (ESCAPES, with its chain) and otherwise exhausts the component (CAGED).
+        """
         x0, y0, yaw0 = start
         n, delta = _slicing(step)
         wrap = window is None or window >= math.pi
@@ -422,6 +430,8 @@ class _Oracle:
         parent: dict[tuple[int, int], tuple[tuple[int, int] | None, int]] = {(0, start_node): (None, 0)}
         queue = deque([(0, start_node)])
         found = (0, start_node) if first.outer[start_node] else None
+        if found is None and visit is not None:
+            visit(0, 0, first.nodes[start_node])
         while queue and found is None:
             key = queue.popleft()
             k, i = key
@@ -442,6 +452,8 @@ class _Oracle:
                     if nxt.outer[j]:
                         found = key2
                         break
+                    if visit is not None:
+                        visit(k2, m2, other)
                     queue.append(key2)
                 if found is not None:
                     break
@@ -671,76 +683,6 @@ class SoftHoldResult:
     yaw_step: float
 
 
-def _explore(oracle: _Oracle, start, discs: list[Disc], step: float, strict: bool, visit) -> SliceSearch:
-    """Breadth-first search of the start's whole component (all yaws, with wrap-around).
-
-    ``visit(k, m, geometry)`` is called once per reached node (``k`` its slice
-    index in ``0..n-1``, yaw ``θ_k = yaw0 + k Δ``; ``m`` the unwrapped slice
-    step, yaw ``yaw0 + m Δ``). The search stops at the first outer node
-    (verdict ESCAPES, with its chain) and otherwise exhausts the component
-    (verdict CAGED).
-    """
-    x0, y0, yaw0 = start
-    n, delta = _slicing(step)
-    sets = _FreeSets(oracle, discs, delta, strict, (x0, y0))
-    box_ring = sets.box.exterior
-    cache: dict[int, _Slice] = {}
-
-    def get(m: int) -> _Slice:
-        k = m % n
-        if k not in cache:
-            free = sets.at(yaw0 + k * delta)
-            polys = [g for g in getattr(free, "geoms", [free]) if isinstance(g, Polygon) and not g.is_empty]
-            nodes = _merge_touching(polys)
-            cache[k] = _Slice(nodes=nodes, outer=[bool(g.intersects(box_ring)) for g in nodes])
-        return cache[k]
-
-    def result(verdict, chain=()):
-        turn = max((abs(yaw - yaw0) for _, yaw in chain), default=0.0)
-        return SliceSearch(verdict=verdict, slices_built=len(cache), max_turn=turn, chain=tuple(chain))
-
-    first = get(0)
-    here = Point(x0, y0)
-    start_node = next((i for i, g in enumerate(first.nodes) if g.covers(here)), None)
-    if start_node is None:
-        return result(PlanarVerdict.START_BLOCKED)
-    parent: dict[tuple[int, int], tuple[tuple[int, int] | None, int]] = {(0, start_node): (None, 0)}
-    queue = deque([(0, start_node)])
-    found = (0, start_node) if first.outer[start_node] else None
-    if found is None:
-        visit(0, 0, first.nodes[start_node])
-    while queue and found is None:
-        key = queue.popleft()
-        k, i = key
-        m = parent[key][1]
-        geom = cache[k].nodes[i]
-        for dm in (1, -1):
-            m2 = m + dm
-            nxt = get(m2)
-            k2 = m2 % n
-            for j, other in enumerate(nxt.nodes):
-                key2 = (k2, j)
-                if key2 in parent or not geom.intersects(other):
-                    continue
-                parent[key2] = (key, m2)
-                if nxt.outer[j]:
-                    found = key2
-                    break
-                visit(k2, m2, other)
-                queue.append(key2)
-            if found is not None:
-                break
-    if found is None:
-        return result(PlanarVerdict.CAGED)
-    chain = []
-    key = found
-    while key is not None:
-        back, m = parent[key]
-        chain.append((m % n, yaw0 + m * delta))
-        key = back
-    return result(PlanarVerdict.ESCAPES, chain[::-1])
-
-
 class _SoftObstacles:
     """One variant's soft C-obstacles per slice index, computed lazily and cached (None: no obstacle)."""
 
@@ -870,7 +812,7 @@ def soft_hold(
             point = max(parts, key=lambda g: g.area).representative_point()
             witness.append((float(point.x), float(point.y), float(start[2] + m * delta)))
 
-    strict = _explore(oracle, start, rigid, step, True, look_for_witness)
+    strict = oracle.search(start, rigid, step, None, True, look_for_witness)
     lenient = None
     if strict.verdict is PlanarVerdict.ESCAPES:
         verdict = HoldVerdict.ESCAPES
@@ -886,7 +828,7 @@ def soft_hold(
             if union is None or not shapely.contains_properly(union, node):
                 unheld.append(k)
 
-        lenient = _explore(oracle, start, rigid, step, False, check_held)
+        lenient = oracle.search(start, rigid, step, None, False, check_held)
         if lenient.verdict is PlanarVerdict.START_BLOCKED:
             raise CageplanError(f"{func}: the start pose must not overlap a rigid disc, got {start!r} overlapping one")
         if witness:
