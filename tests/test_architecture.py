@@ -152,7 +152,7 @@ cages:
 
 def test_every_registry_entry_is_a_cage_type():
     assert set(CAGE_TYPES) == {
-        "custom", "soft", "ring", "vertex-vertex", "vertex-face", "edge-edge", "four-pin", "robots", "jaws"
+        "custom", "soft", "ring", "vertex-vertex", "vertex-face", "edge-edge", "four-pin", "robots", "jaws", "hand"
     }  # fmt: skip
     for name, entry in CAGE_TYPES.items():
         assert isinstance(entry, CageType), name
@@ -195,7 +195,7 @@ def test_build_cage_errors_name_the_keyword():
         build_cage("four_pin", cube)
     assert error.value.problems == [
         "type: must be one of custom, soft, ring, vertex-vertex, vertex-face, edge-edge, four-pin, robots, jaws, "
-        "got 'four_pin'"
+        "hand, got 'four_pin'"
     ]
 
 

@@ -16,6 +16,7 @@ from ..errors import ConfigError
 from .base import CageParams, CageType, build_error
 from .custom import CustomCageType, SoftCageType
 from .four_pin import FourPinCageType
+from .hand import HandCageType
 from .jaws import JawsCageType
 from .pairs import PairCageType
 from .ring import RingCageType
@@ -36,6 +37,7 @@ CAGE_TYPES: dict[str, CageType] = {
         FourPinCageType(),
         RobotsCageType(),
         JawsCageType(),
+        HandCageType(),
     )
 }
 

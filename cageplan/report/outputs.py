@@ -89,7 +89,8 @@ def write_outputs(
             plot_paths[summary.cage] = [relative.as_posix()]
             setup = Path("plots") / f"{summary.cage}-setup.png"
             cage = cages[summary.cage]
-            if setup_plot(cage.type, cage.family, out_dir / setup) is not None:
+            shown = summary.caged_max if summary.caged_max is not None else summary.escape_min
+            if setup_plot(cage.type, cage.family, out_dir / setup, shown) is not None:
                 plot_paths[summary.cage].append(setup.as_posix())
         if len(summaries) > 1:
             overview = (Path("plots") / "overview.png").as_posix()

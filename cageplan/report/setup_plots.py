@@ -7,10 +7,18 @@ from pathlib import Path
 import numpy as np
 
 
-def setup_plot(cage_type: str, family, path: Path) -> Path | None:
-    """Write the set-up figure of a cage family, if its type has one (:data:`SETUP_PLOTS`)."""
+def setup_plot(cage_type: str, family, path: Path, separation: float | None = None) -> Path | None:
+    """Write the set-up figure of a cage family, if its type has one (:data:`SETUP_PLOTS`).
+
+    ``separation`` is the one to draw where a figure shows a single one (the scene views): the batch passes
+    ``caged_max`` (else ``escape_min``); without it, the contact separation.
+    """
     plot = SETUP_PLOTS.get(cage_type)
-    return None if plot is None else plot(family, path)
+    if plot is None:
+        return None
+    if plot is plot_scene_views:
+        return plot(family, path, separation)
+    return plot(family, path)
 
 
 def plot_ring_setup(family, path: Path) -> Path:
@@ -95,8 +103,8 @@ def plot_robots_setup(family, path: Path) -> Path:
     return path
 
 
-def plot_scene_views(family, path: Path) -> Path:
-    """Top (x-y) and front (x-z) views of a cage at its contact separation: every body's triangles, filled.
+def plot_scene_views(family, path: Path, separation: float | None = None) -> Path:
+    """Top (x-y) and front (x-z) views of a cage at ``separation`` (default: contact): every body's triangles, filled.
 
     Drawn straight from the scene's meshes, so the picture is what the queries check: the object grey,
     rigid effectors blue, soft layers (drawn as the rigid core grown by the layer) orange, the environment light.
@@ -107,7 +115,8 @@ def plot_scene_views(family, path: Path) -> Path:
     import matplotlib.pyplot as plt
     from matplotlib.collections import PolyCollection
 
-    separation = family.contact_separation or 0.0
+    if separation is None:
+        separation = family.contact_separation or 0.0
     scene = family.scene(separation)
     bodies = [(scene.object, "0.55", 3)] + [(b, "tab:blue", 2) for b in scene.effectors]
     bodies += [(b, "0.9", 1) for b in scene.environment]
@@ -146,4 +155,4 @@ def plot_scene_views(family, path: Path) -> Path:
 
 
 #: cage ``type:`` -> its set-up figure (types whose set-up is derived from geometry)
-SETUP_PLOTS = {"ring": plot_ring_setup, "robots": plot_robots_setup, "jaws": plot_scene_views}
+SETUP_PLOTS = {"ring": plot_ring_setup, "robots": plot_robots_setup, "jaws": plot_scene_views, "hand": plot_scene_views}
