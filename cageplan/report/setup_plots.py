@@ -54,11 +54,7 @@ def plot_ring_setup(family, path: Path) -> Path:
     profile.set_title("handle band thickness by ray casting")
     profile.legend(fontsize=7)
     profile.grid(alpha=0.3)
-    figure.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path)
-    plt.close(figure)
-    return path
+    return _save(figure, path)
 
 
 def plot_robots_setup(family, path: Path) -> Path:
@@ -96,11 +92,7 @@ def plot_robots_setup(family, path: Path) -> Path:
         axes.set_title(f"s = {separation:.4g}" + (" (contact)" if separation == contact else ""), fontsize=9)
         axes.grid(alpha=0.3)
     figure.suptitle("robots: rigid cores (blue), soft layers (dashed), object (grey)", fontsize=9)
-    figure.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path)
-    plt.close(figure)
-    return path
+    return _save(figure, path)
 
 
 def plot_scene_views(family, path: Path, separation: float | None = None) -> Path:
@@ -147,12 +139,19 @@ def plot_scene_views(family, path: Path, separation: float | None = None) -> Pat
         axes.set_title(f"{title}, s = {separation:.4g}", fontsize=9)
         axes.grid(alpha=0.3)
     figure.suptitle("object (grey), rigid effectors (blue), soft layers (orange)", fontsize=9)
+    return _save(figure, path)
+
+
+#: cage ``type:`` -> its set-up figure (types whose set-up is derived from geometry)
+SETUP_PLOTS = {"ring": plot_ring_setup, "robots": plot_robots_setup, "jaws": plot_scene_views, "hand": plot_scene_views}
+
+
+def _save(figure, path: Path) -> Path:
+    """Lay out, write and close a set-up figure."""
+    import matplotlib.pyplot as plt
+
     figure.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(path)
     plt.close(figure)
     return path
-
-
-#: cage ``type:`` -> its set-up figure (types whose set-up is derived from geometry)
-SETUP_PLOTS = {"ring": plot_ring_setup, "robots": plot_robots_setup, "jaws": plot_scene_views, "hand": plot_scene_views}
