@@ -132,9 +132,12 @@ def execute(job: QueryJob) -> QueryRow:
         resolution=result.resolution,
         margin=result.margin,
         contact_tolerance=result.contact_tolerance,
-        min_clearance=None if result.min_clearance != result.min_clearance else result.min_clearance,
+        min_clearance=_finite_or_none(result.min_clearance),
         path_states=len(result.path),
         path_length=result.path_length,
+        planned_path_length=_finite_or_none(result.planned_path_length),
+        certify_steps=result.certify_steps,
+        probe_checks=result.probe_checks,
         # the certified path itself (x, y, z, qw, qx, qy, qz per state), so that a viewer can replay it
         path=result.path.tolist() if result.verdict is Verdict.ESCAPED else None,
         invalid_pairs=";".join(result.invalid_pairs),
@@ -146,6 +149,11 @@ def execute(job: QueryJob) -> QueryRow:
         soft_exact=exact,
         config_hash=job.config_hash,
     )
+
+
+def _finite_or_none(value: float) -> float | None:
+    """A row's float, or ``None`` for nan (no such value: JSON has no nan)."""
+    return None if value != value else float(value)
 
 
 def _execute_in_worker(job: QueryJob) -> QueryRow:

@@ -25,6 +25,11 @@ log = logging.getLogger(__name__)
 
 #: Goal samples are drawn in batches so the Python goal sampler stays cheap.
 GOAL_BATCH = 512
+#: Share of goal samples that keep the start's orientation (the rest are uniform). An object usually leaves a
+#: cage without turning; a goal that turns it by a random angle (about 126 degrees on average) makes the final
+#: motion sweep the whole object around, which the planner must check and certification must bound (the torus
+#: and finger at 20 mm: 90-140 degree final turns, measured).
+GOAL_START_TURN_SHARE = 0.5
 #: Goal samples a planner may take. BIT* draws all of them in setup(), so
 #: this must stay finite; bidirectional trees need only a few valid ones.
 MAX_GOAL_SAMPLES = 512
@@ -338,6 +343,7 @@ def _goal_region_class():
             self._radius = problem.goal_radius / problem.length_scale
             self._sample_radius = self._radius + 0.05
             self._rng = rng
+            self._start_quat = np.asarray(problem.start[3:], dtype=np.float64)
             self._batch = np.zeros((0, 7))
             self._next = 0
 
@@ -351,7 +357,9 @@ def _goal_region_class():
             directions = self._rng.normal(size=(GOAL_BATCH, 3))
             directions /= np.linalg.norm(directions, axis=1, keepdims=True)
             positions = self._center + self._sample_radius * directions
-            self._batch = np.hstack([positions, random_quaternions(self._rng, GOAL_BATCH)])
+            quats = random_quaternions(self._rng, GOAL_BATCH)
+            quats[: int(GOAL_START_TURN_SHARE * GOAL_BATCH)] = self._start_quat
+            self._batch = np.hstack([positions, quats[self._rng.permutation(GOAL_BATCH)]])
             self._next = 0
 
         def sampleGoal(self, state) -> None:

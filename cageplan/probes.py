@@ -21,11 +21,13 @@ They have their own check budget (``ProbeSettings.max_turn_checks``).
 The directions and turn axes are the world axes and the cage's own
 (``Scene.probe_axes``: the pair's normal, the effectors' axes, the ways out
 between effectors). The lifts ``t`` are spread over the free stretch along
-``d1``, the turns ``θ`` are ``TURN_ANGLES``, and ``D`` reaches the goal sphere. The slides are tried from
-the widest start first (the largest
-clearance where the slide begins), because certification advances in steps
-of the clearance: a slide that grazes the table costs thousands of them, one
-lifted a millimetre off it a few hundred. A probe that passes the discrete
+``d1``, the turns ``θ`` are ``TURN_ANGLES``, and ``D`` reaches the goal sphere. The slides are tried in
+that order: straight, then lifted, then turned. (They were once sorted widest start first, because isotropic
+certification of a slide grazing the table cost thousands of steps; directional certification slides along
+the table in a few, and the sort's clearance queries cost more than the probes they ordered: measured, the
+tetrahedron's narrow edge-edge escape was found in 0.06 s instead of 0.32 s, the torus under a fingertip in
+0.04 s instead of 0.13 s.) A cage type tries only the families that its committed results show to escape
+(:meth:`cageplan.scene.CageFamily.probe_kinds`). A probe that passes the discrete
 check at the planning resolution is certified exactly like a planner path,
 so an escape found by a probe is as trustworthy as any other. Probes use no randomness, and their
 work is capped by a number of validity checks, not by time. The same scene
@@ -34,13 +36,14 @@ therefore always gives the same answer.
 
 from __future__ import annotations
 
+import enum
 import logging
 from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
 
-from .certify import certify_path, interpolate
+from .certify import Separations, certify_path, interpolate
 from .geometry.transforms import axis_angle_matrix, matrix_to_quat, quat_angle, quat_to_matrix
 
 log = logging.getLogger(__name__)
@@ -59,6 +62,27 @@ ORBIT_ANGLES = (30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 135.0, -135.0)
 TURN_STEP_DEG = 5.0
 #: The vertical: turning probes turn about it (cages stand on a table whose normal is +z).
 VERTICAL = np.array([0.0, 0.0, 1.0])
+
+
+class ProbeKind(enum.Enum):
+    """The families of probes (module docstring), in the order a query tries them."""
+
+    STRAIGHT = "straight"  #: straight out
+    LIFT = "lift"  #: lift, then slide out
+    TURN = "turn"  #: turn in place, then slide out
+    SCREW = "screw"  #: turn about the object's vertical while sliding out
+    ORBIT = "orbit"  #: orbit an effector's vertical, then slide out
+
+
+#: Every probe family.
+ALL_PROBES = tuple(ProbeKind)
+#: The families a cage tries unless its type says otherwise (:meth:`cageplan.scene.CageFamily.probe_kinds`).
+#: Measured on every committed example (1,941 rows, before this default): screw probes certified no escape
+#: anywhere, orbits only for planar robots (12 rows), and turning families cost most when they fail
+#: (docs/architecture.md §5, "Probe families").
+DEFAULT_PROBES = (ProbeKind.STRAIGHT, ProbeKind.LIFT, ProbeKind.TURN)
+#: Straight and lifted slides only: the turn probes never escaped first in these cage types' committed rows.
+SLIDE_PROBES = (ProbeKind.STRAIGHT, ProbeKind.LIFT)
 
 
 @dataclass(frozen=True)
@@ -154,6 +178,8 @@ def run_probes(
     settings: ProbeSettings = ProbeSettings(),
     pivots=(),
     planar: bool = False,
+    separations: Separations | None = None,
+    kinds: tuple = ALL_PROBES,
 ) -> ProbeOutcome:
     """Try lift-and-slide escapes from ``start``.
 
@@ -183,6 +209,10 @@ def run_probes(
         Points whose vertical axes the orbit probes turn about (the effectors' centres).
     planar : bool
         The object moves in the plane (``space: planar``): only horizontal slides and turns about the vertical.
+    separations : Separations, optional
+        Per-pair separations for directional certification (:func:`~cageplan.certify.certify_path`).
+    kinds : tuple of ProbeKind
+        The probe families to try (in their fixed order).
 
     Returns
     -------
@@ -240,11 +270,11 @@ def run_probes(
         nonlocal steps, tried
         tried += 1
         allowed = min(max_certify_steps, settings.max_certify_steps - steps)
-        certificate = certify_path(path, clearance, length_scale, floor, allowed)
+        certificate = certify_path(path, clearance, length_scale, floor, allowed, separations)
         steps += certificate.steps
         if certificate.certified:
             return ProbeOutcome(True, checks + turn_checks, steps, path, certificate.min_clearance, words)
-        log.debug("turning probe rejected by certification: %s", certificate.reason)
+        log.debug("probe rejected by certification: %s", certificate.reason)
         return None
 
     def slide_out(corner, turn, words, skip=None, lead=None) -> ProbeOutcome | None:
@@ -261,23 +291,18 @@ def run_probes(
             distance = _distance_to_sphere(corner, slide_direction, goal_center, goal_radius)
             if free_stretch(corner, slide_direction, distance, turn=turn) < distance:
                 continue
-            tried += 1
             ends = ((position, quat), (corner, turn), (corner + distance * slide_direction, turn))
             path = np.array([np.concatenate(e) for e in ends])
             if lead is not None:
                 path = np.vstack([path[:1], lead, path[1:]])
-            allowed = min(max_certify_steps, settings.max_certify_steps - steps)
-            certificate = certify_path(path, clearance, length_scale, floor, allowed)
-            steps += certificate.steps
-            if certificate.certified:
-                words = f"{words}out along {_fmt(slide_direction)}"
-                return ProbeOutcome(True, checks + turn_checks, steps, path, certificate.min_clearance, words)
-            log.debug("probe rejected by certification: %s", certificate.reason)
+            outcome = certified(path, f"{words}out along {_fmt(slide_direction)}")
+            if outcome is not None:
+                return outcome
         return None
 
     # 1. corners where a slide may start: the start itself (straight out), lifted poses, turned poses
-    corners = [(position, quat, "probe: straight ", None)]
-    for direction in directions:
+    corners = [(position, quat, "probe: straight ", None)] if ProbeKind.STRAIGHT in kinds else []
+    for direction in directions if ProbeKind.LIFT in kinds else ():
         if spent():
             break
         out = _distance_to_sphere(position, direction, goal_center, goal_radius)
@@ -287,7 +312,7 @@ def run_probes(
                 (position + lift * direction, quat, f"probe: {lift:.4g} along {_fmt(direction)}, then ", direction)
             )
     start_rotation = quat_to_matrix(quat)
-    for axis in turn_axes:
+    for axis in turn_axes if ProbeKind.TURN in kinds else ():
         for degrees in TURN_ANGLES:
             if spent():
                 break
@@ -304,8 +329,7 @@ def run_probes(
             if free:
                 corners.append((position, turned, f"probe: turn {degrees:g} deg about {_fmt(axis)}, then ", None))
     # 2. slides out of the widest corners first: certification advances in steps of the clearance
-    widths = [clearance(corner, turn) for corner, turn, _, _ in corners]
-    for index in np.argsort(-np.asarray(widths), kind="stable"):
+    for index in range(len(corners)):
         if spent():
             break
         found = slide_out(*corners[index])
@@ -313,7 +337,7 @@ def run_probes(
             return found
     # 3. turning probes: screw out about the object's own vertical, or orbit an effector and slide out
     horizontal = [d for d in directions if abs(d @ VERTICAL) < 1e-9]
-    for direction in horizontal:
+    for direction in horizontal if ProbeKind.SCREW in kinds else ():
         distance = _distance_to_sphere(position, direction, goal_center, goal_radius)
         for degrees in SCREW_ANGLES:
             if turn_checks >= settings.max_turn_checks or steps >= settings.max_certify_steps:
@@ -325,7 +349,7 @@ def run_probes(
                 )
                 if found is not None:
                     return found
-    for pivot in pivots:
+    for pivot in pivots if ProbeKind.ORBIT in kinds else ():
         pivot = np.array([pivot[0], pivot[1], position[2]], dtype=np.float64)
         for degrees in ORBIT_ANGLES:
             if turn_checks >= settings.max_turn_checks or steps >= settings.max_certify_steps:

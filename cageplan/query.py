@@ -15,6 +15,7 @@ from .planners import DEFAULT_PORTFOLIO, DEFAULT_PROBES, DEFAULT_SEED, DEFAULT_T
 from .planning import EscapeProblem, PlanStatus, plan_escape
 from .probes import run_probes
 from .scene import Scene
+from .shortcut import path_length, shortcut_path
 from .slab import PLANAR_PLANNER, measure_slab, plan_planar_escape
 from .tolerances import DEFAULT_TOLERANCES, Tolerances
 from .world import CollisionWorld
@@ -122,7 +123,13 @@ class EscapeResult:
     invalid_pairs : tuple of str
         For ``INVALID_START``: the bodies the object penetrates or is enclosed by.
     path : (n, 7) float
-        The certified path (empty otherwise).
+        The certified path (empty otherwise): a planner's path after its shortcuts (:mod:`cageplan.shortcut`).
+    planned_path_length : float
+        Translational length of the path as the planner or probe found it, before shortcuts (nan: no path).
+    certify_steps : int
+        States measured to certify the reported path.
+    probe_checks : int
+        Validity checks spent by the probes (included in ``states_checked``).
     min_clearance : float
         Smallest clearance along the certified path (nan otherwise).
     message : str
@@ -147,15 +154,17 @@ class EscapeResult:
     clearance_floor: float = 0.0
     invalid_pairs: tuple = ()
     path: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)), repr=False)
+    planned_path_length: float = float("nan")
+    certify_steps: int = 0
+    probe_checks: int = 0
     min_clearance: float = float("nan")
     message: str = ""
     slab: object = None
 
     @property
     def path_length(self) -> float:
-        if len(self.path) < 2:
-            return 0.0
-        return float(np.linalg.norm(np.diff(self.path[:, :3], axis=0), axis=1).sum())
+        """Translational length of the certified path."""
+        return path_length(self.path)
 
 
 @dataclass(frozen=True)
@@ -287,6 +296,7 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             f"beyond the far region's radius {goal_radius:.6g}",
             **common,
         )
+    separations = world.separations()
     probe_time = 0.0
     if settings.probes:
         probe_began = time.perf_counter()
@@ -303,6 +313,8 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             tolerances.max_certify_steps,
             pivots=[body.pose[:3, 3] for body in scene.effectors],
             planar=planar,
+            separations=separations,
+            kinds=scene.probe_kinds,
         )
         probe_time = time.perf_counter() - probe_began
         if probe.escaped:
@@ -312,7 +324,10 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
                 probe.checks,
                 found_by=Finder.PROBE,
                 probe_time_s=probe_time,
+                probe_checks=probe.checks,
                 path=probe.path,
+                planned_path_length=path_length(probe.path),
+                certify_steps=probe.certify_steps,
                 min_clearance=probe.min_clearance,
                 message=f"{probe.description}; certified in {probe.certify_steps} clearance steps",
                 **common,
@@ -321,14 +336,23 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
     probe_checks = checks  # the planners' budget counts their own checks only
 
     def certified_escape(outcome, finder: Finder, words: str) -> EscapeResult | None:
-        """The escape result if ``outcome``'s exact path passes certification (else count a caught tunnel)."""
-        nonlocal certify_time, tunnels
+        """The escape result if ``outcome``'s path, shortcut or as planned, passes certification.
+
+        Otherwise count a caught tunnel.
+        """
+        nonlocal certify_time, tunnels, checks
         certify_began = time.perf_counter()
-        certificate = certify_path(outcome.path, world.clearance, L, floor, tolerances.max_certify_steps)
+        shortcut = shortcut_path(outcome.path, world.is_free, L, resolution, center, goal_radius)
+        checks += shortcut.checks
+        candidates = [shortcut.path] if len(shortcut.path) == len(outcome.path) else [shortcut.path, outcome.path]
+        for path in candidates:
+            certificate = certify_path(path, world.clearance, L, floor, tolerances.max_certify_steps, separations)
+            if certificate.certified:
+                break
+            log.info("path of %d states rejected by certification (%s)", len(path), certificate.reason)
         certify_time += time.perf_counter() - certify_began
         if not certificate.certified:
             tunnels += 1
-            log.info("path rejected by certification (%s)", certificate.reason)
             return None
         return EscapeResult(
             Verdict.ESCAPED,
@@ -337,10 +361,13 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             found_by=finder,
             plan_time_s=plan_time,
             probe_time_s=probe_time,
+            probe_checks=probe_checks,
             certify_time_s=certify_time,
             attempts=attempts,
             tunnels_caught=tunnels,
-            path=outcome.path,
+            path=path,
+            planned_path_length=shortcut.length_before,
+            certify_steps=certificate.steps,
             min_clearance=certificate.min_clearance,
             message=f"{words} {certificate.steps} clearance steps",
             slab=slab,

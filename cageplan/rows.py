@@ -46,6 +46,13 @@ class QueryRow:
         Smallest clearance along the certified path.
     path_states : int
     path_length : float
+        Translational length of the certified path (after shortcuts).
+    planned_path_length : float or None
+        Its length as the planner or probe found it, before shortcuts (:mod:`cageplan.shortcut`).
+    certify_steps : int
+        States measured to certify the reported path (directional advancement, :mod:`cageplan.certify`).
+    probe_checks : int
+        Validity checks the probes spent (part of ``states_checked``; their time is ``probe_time_s``).
     path : list of list of float or None
         The certified path, ``(n, 7)`` rows ``x, y, z, qw, qx, qy, qz`` (escapes only).
     invalid_pairs : str
@@ -58,6 +65,9 @@ class QueryRow:
     soft_exact : str or None
         The exact planar soft hold (``held``, ``loose``, ``undecided``; :func:`cageplan.planar.free_space.soft_hold`)
         of a planar cage of circular robots around a polygon, which replaces the sampling there.
+    d_tip, D : float or None
+        A hand's fingertip distance and the distance between its soft parts at this separation
+        (:meth:`cageplan.cages.hand.HandFamily.row_fields`); ``None`` for other cages.
     config_hash : str
     """
 
@@ -82,6 +92,9 @@ class QueryRow:
     min_clearance: float | None = None
     path_states: int = 0
     path_length: float = 0.0
+    planned_path_length: float | None = None
+    certify_steps: int = 0
+    probe_checks: int = 0
     path: list | None = None
     invalid_pairs: str = ""
     message: str = ""
@@ -89,6 +102,8 @@ class QueryRow:
     soft_samples: int | None = None
     soft_loose: int | None = None
     soft_exact: str | None = None
+    d_tip: float | None = None
+    D: float | None = None
     config_hash: str = ""
 
     @property

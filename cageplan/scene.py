@@ -13,6 +13,7 @@ import numpy as np
 
 from .geometry.shapes import Shape
 from .geometry.transforms import pose_matrix
+from .probes import DEFAULT_PROBES
 
 
 @dataclass(frozen=True)
@@ -57,6 +58,8 @@ class Scene:
     probe_axes : tuple of (3,) float
         The cage's own directions (a pair's normal, the effectors' axes) that
         the escape probes try besides the world axes.
+    probe_kinds : tuple of ProbeKind
+        The probe families worth trying (:mod:`cageplan.probes`).
     """
 
     object: Body
@@ -64,6 +67,7 @@ class Scene:
     environment: tuple = ()
     separation: float = 0.0
     probe_axes: tuple = ()
+    probe_kinds: tuple = DEFAULT_PROBES
 
     @property
     def obstacles(self) -> tuple:
@@ -146,6 +150,10 @@ class CageFamily:
         """Directions of the cage worth probing for straight escapes (none beyond the world axes by default)."""
         return ()
 
+    def probe_kinds(self) -> tuple:
+        """The probe families worth trying for this cage type (:data:`cageplan.probes.DEFAULT_PROBES`)."""
+        return DEFAULT_PROBES
+
     def scene(self, separation: float) -> Scene:
         return Scene(
             object=self.object,
@@ -153,4 +161,5 @@ class CageFamily:
             environment=self.environment,
             separation=float(separation),
             probe_axes=self.probe_axes(),
+            probe_kinds=self.probe_kinds(),
         )

@@ -41,7 +41,7 @@ FINGER_RADIUS = 0.004
 PALM_HEIGHT = 0.08
 
 
-def torus_finger(tip_height: float) -> Scene:
+def torus_finger(tip_height: float, finger_radius: float = FINGER_RADIUS) -> Scene:
     """A torus lying on a table; a finger through its hole hangs from a palm to ``tip_height``."""
     torus = Body(
         "ring",
@@ -51,7 +51,7 @@ def torus_finger(tip_height: float) -> Scene:
     length = PALM_HEIGHT - tip_height
     finger = Body(
         "finger",
-        Shape.primitive("cylinder", radius=FINGER_RADIUS, height=length),
+        Shape.primitive("cylinder", radius=finger_radius, height=length),
         pose_matrix([0, 0, tip_height + 0.5 * length]),
     )
     palm = Body("palm", Shape.primitive("box", extents=[0.3, 0.3, 0.01]), pose_matrix([0, 0, PALM_HEIGHT + 0.005]))

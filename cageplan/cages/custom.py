@@ -6,6 +6,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..probes import ALL_PROBES
 from ..scene import Body, CageFamily, centred_object
 from .base import CageParams, static_bodies
 
@@ -23,6 +24,10 @@ class CustomFamily(CageFamily):
             pose[:3, 3] += separation * spec.direction
             effectors.append(Body(name=spec.name, shape=spec.shape, pose=pose, soft_layer=spec.soft_layer))
         return tuple(effectors)
+
+    def probe_kinds(self) -> tuple:
+        # a custom layout may be anything, e.g. a plate under a lid that escapes only by orbiting a pin
+        return ALL_PROBES
 
     def probe_axes(self) -> tuple:
         # each effector's direction, and the bisector of every two: the way out between them

@@ -29,6 +29,7 @@ from ..analytic.pairs import EdgeSpan, Trough, cup_pair_caged_max, cup_plate_cag
 from ..bisection import bisect_transition, step_until_fails
 from ..geometry.hull import element_pairs
 from ..geometry.transforms import pose_matrix
+from ..probes import DEFAULT_PROBES, SLIDE_PROBES
 from ..scene import Body, CageFamily, centred_object
 from .base import CageParams, build_error, static_bodies
 
@@ -57,6 +58,10 @@ class PairFamily(CageFamily):
         for frame, (name, shape, offset) in zip(self.contact_frames, self.effector_shapes):
             bodies.append(Body(name, shape, frame @ pose_matrix([0.0, 0.0, -back_off]) @ offset))
         return tuple(bodies)
+
+    def probe_kinds(self) -> tuple:
+        # measured: in the committed edge-edge rows only lifted slides ever escaped first (docs/architecture.md §5)
+        return SLIDE_PROBES if getattr(self.pair, "kind", "") == "edge-edge" else DEFAULT_PROBES
 
     def probe_axes(self) -> tuple:
         # the pair's normal, each effector's axis, and the directions across them

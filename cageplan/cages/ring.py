@@ -26,6 +26,7 @@ from ..bisection import bisect_transition, step_until_fails
 from ..geometry.shapes import Shape
 from ..geometry.silhouette import handle_pair, through_holes, top_view
 from ..geometry.transforms import pose_matrix, rpy_to_matrix
+from ..probes import SLIDE_PROBES
 from ..scene import Body, CageFamily, centred_object
 from .base import CageParams, build_error, static_bodies
 
@@ -69,6 +70,11 @@ class RingFamily(CageFamily):
     band_profiles: tuple = ()
     mode: str = "height"
     tip_height: float = 0.0
+
+    def probe_kinds(self) -> tuple:
+        # measured: in the committed ring rows only straight and lifted slides ever escaped first, and failed
+        # probes cost 1 s a row (docs/architecture.md §5)
+        return SLIDE_PROBES
 
     def finger_positions(self, separation: float) -> list:
         """(x, y) of each finger at separation ``s`` (fixed in height mode, ``s`` apart in spread mode)."""

@@ -37,6 +37,7 @@ import numpy as np
 from ..bisection import bisect_transition, step_until_fails
 from ..geometry.shapes import Shape
 from ..geometry.transforms import pose_matrix
+from ..probes import DEFAULT_PROBES, ProbeKind
 from ..scene import Body, CageFamily, centred_object
 from .base import CageParams, build_error, static_bodies
 
@@ -105,6 +106,10 @@ class RobotsFamily(CageFamily):
             Body(f"robot{i + 1}", self.robot, pose_matrix([xy[0], xy[1], self.z]), soft_layer=self.soft_layer)
             for i, xy in enumerate(self.robot_positions(separation))
         )
+
+    def probe_kinds(self) -> tuple:
+        # planar robots are the one committed cage type where orbits escaped first (12 rows)
+        return DEFAULT_PROBES + (ProbeKind.ORBIT,)
 
     def probe_axes(self) -> tuple:
         # towards each robot and out between each two neighbours, in the plane
