@@ -23,17 +23,22 @@ class PlannerInfo:
         solution; they get a cost threshold so that they stop at it.
     bidirectional : bool
         Grows a tree from the goal too (needs goal samples).
+    goal_bias : float or None
+        The share of iterations that extend towards a goal sample (``None``: OMPL's default, 0.05).
     """
 
     name: str
     optimizing: bool = False
     bidirectional: bool = False
+    goal_bias: float | None = None
 
 
 PLANNERS: dict[str, PlannerInfo] = {
     info.name: info
     for info in [
-        PlannerInfo("RRT"),
+        # goal bias measured in bench/narrow_passage.py (torus under a fingertip, 10 seeds, 1 s): at 0.5 mm to spare
+        # 9/10 escapes in a median 0.22 s against 7/10 in 0.46 s with OMPL's 0.05; at 4 mm 934 checks against 1,696
+        PlannerInfo("RRT", goal_bias=0.2),
         PlannerInfo("RRTConnect", bidirectional=True),
         PlannerInfo("KPIECE1"),
         PlannerInfo("BKPIECE1", bidirectional=True),
@@ -96,4 +101,7 @@ def make_planner(name: str, space_information):
 
     if ou.getLogLevel() in (ou.LOG_DEV2, ou.LOG_DEV1, ou.LOG_DEBUG, ou.LOG_INFO, ou.LOG_WARN):
         ou.setLogLevel(ou.LOG_ERROR)  # OMPL's info lines would mix with cageplan's progress output
-    return getattr(og, name)(space_information)
+    algorithm = getattr(og, name)(space_information)
+    if PLANNERS[name].goal_bias is not None:
+        algorithm.setGoalBias(PLANNERS[name].goal_bias)
+    return algorithm
