@@ -3,10 +3,11 @@
 Scene: a torus (R 40 mm, r 8 mm) flat on a table, a finger (r 6 mm) through its hole; the fingertip at s = 17 mm
 leaves 1 mm above the tube (16.5 mm: 0.5 mm). Planner only (probes off), 10 seeds, 1 s each, certified escapes.
 
-Variants: RRT with OMPL's goal bias of 0.05; RRT with 0.2 (cageplan's default since this measurement); RRT with its range
-cut to 0.1 of the object radius (a step the size of the passage region); RRTConnect; KPIECE1. (OMPL's bridge-test
-and obstacle-based valid-state samplers serve roadmap planners only; PRM hangs with a Python validity checker,
-docs/architecture.md §10, so they are not measured here.)
+Variants: RRT with OMPL's goal bias of 0.05; RRT with 0.2 (cageplan's default since this
+measurement); RRT with its range cut to 0.1 of the object radius (a step the size of the passage
+region); RRTConnect; KPIECE1. OMPL's bridge-test and obstacle-based valid-state samplers serve
+roadmap planners only, and PRM hangs with a Python validity checker (docs/architecture.md §10),
+so they are not measured here.
 """
 
 from __future__ import annotations
