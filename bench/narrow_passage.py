@@ -24,18 +24,26 @@ SEEDS = range(1, 11)
 
 
 def tuned(goal_bias: float | None = None, range_in_radii: float | None = None):
-    """A patch of ``make_planner`` that sets RRT's goal bias or range after construction."""
-    original = planning.make_planner
+    """Patches: RRT's SE(3) goal bias in the planner registry, or its range after construction."""
+    from contextlib import ExitStack
+    from dataclasses import replace
 
-    def make(name, si):
-        algorithm = original(name, si)
-        if goal_bias is not None and hasattr(algorithm, "setGoalBias"):
-            algorithm.setGoalBias(goal_bias)
-        if range_in_radii is not None and hasattr(algorithm, "setRange"):
-            algorithm.setRange(range_in_radii)  # state space units are object radii
-        return algorithm
+    from cageplan.planners import PLANNERS
 
-    return mock.patch.object(planning, "make_planner", make)
+    stack = ExitStack()
+    if goal_bias is not None:
+        stack.enter_context(mock.patch.dict(PLANNERS, {"RRT": replace(PLANNERS["RRT"], goal_bias=goal_bias)}))
+    if range_in_radii is not None:
+        original = planning.make_planner
+
+        def make(name, si):
+            algorithm = original(name, si)
+            if hasattr(algorithm, "setRange"):
+                algorithm.setRange(range_in_radii)  # state space units are object radii
+            return algorithm
+
+        stack.enter_context(mock.patch.object(planning, "make_planner", make))
+    return stack
 
 
 def measure(scene, planner: str) -> dict:

@@ -24,7 +24,8 @@ class PlannerInfo:
     bidirectional : bool
         Grows a tree from the goal too (needs goal samples).
     goal_bias : float or None
-        The share of iterations that extend towards a goal sample (``None``: OMPL's default, 0.05).
+        The share of iterations that extend towards a goal sample when planning in SE(3) (``None``: OMPL's
+        default, 0.05). Planar (SE(2)) planning keeps OMPL's default: there 0.2 found fewer escapes.
     """
 
     name: str
@@ -37,7 +38,8 @@ PLANNERS: dict[str, PlannerInfo] = {
     info.name: info
     for info in [
         # goal bias measured in bench/narrow_passage.py (torus under a fingertip, 10 seeds, 1 s): at 0.5 mm to spare
-        # 9/10 escapes in a median 0.22 s against 7/10 in 0.46 s with OMPL's 0.05; at 4 mm 934 checks against 1,696
+        # 9/10 escapes in a median 0.22 s against 7/10 in 0.46 s with OMPL's 0.05; at 4 mm 934 checks against 1,696.
+        # In SE(2) it hurt: the planar T 0.6 mm inside its oracle bracket escaped 2/12 against 5/12 (20k checks).
         PlannerInfo("RRT", goal_bias=0.2),
         PlannerInfo("RRTConnect", bidirectional=True),
         PlannerInfo("KPIECE1"),
@@ -101,7 +103,4 @@ def make_planner(name: str, space_information):
 
     if ou.getLogLevel() in (ou.LOG_DEV2, ou.LOG_DEV1, ou.LOG_DEBUG, ou.LOG_INFO, ou.LOG_WARN):
         ou.setLogLevel(ou.LOG_ERROR)  # OMPL's info lines would mix with cageplan's progress output
-    algorithm = getattr(og, name)(space_information)
-    if PLANNERS[name].goal_bias is not None:
-        algorithm.setGoalBias(PLANNERS[name].goal_bias)
-    return algorithm
+    return getattr(og, name)(space_information)

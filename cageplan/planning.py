@@ -221,12 +221,20 @@ def to_state(si, values, length_scale: float):
 
 
 def solve(
-    si, pdef, planner: str, time_limit: float, counter: list, max_checks: int | None, planner_range: float | None = None
+    si,
+    pdef,
+    planner: str,
+    time_limit: float,
+    counter: list,
+    max_checks: int | None,
+    planner_range: float | None = None,
+    goal_bias: float | None = None,
 ):
     """Run ``planner`` on a problem definition until an exact solution, the time limit or the check budget.
 
     Shared by the SE(3) and the planar planners, so both stop the same way. ``planner_range`` (state-space
-    distance units) sets the extension range of planners that have one (``None``: OMPL's default).
+    distance units) sets the extension range of planners that have one, ``goal_bias`` the share of extensions
+    towards goal samples (``None``: OMPL's defaults).
 
     Returns
     -------
@@ -246,6 +254,8 @@ def solve(
     algorithm = make_planner(planner, si)
     if planner_range is not None and hasattr(algorithm, "setRange"):
         algorithm.setRange(float(planner_range))
+    if goal_bias is not None and hasattr(algorithm, "setGoalBias"):
+        algorithm.setGoalBias(float(goal_bias))
     algorithm.setProblemDefinition(pdef)
     algorithm.setup()
     condition = ob.plannerOrTerminationCondition(
@@ -297,7 +307,9 @@ def plan_escape(
     pdef.addStartState(start)
     goal = _FarRegion(si, problem, rng)
     pdef.setGoal(goal)
-    algorithm, status, elapsed = solve(si, pdef, planner, time_limit, counter, max_checks)
+    algorithm, status, elapsed = solve(
+        si, pdef, planner, time_limit, counter, max_checks, goal_bias=PLANNERS[planner].goal_bias
+    )
     counter[0] = (
         min(counter[0], int(max_checks)) if max_checks is not None else counter[0]
     )  # refused calls are no checks
