@@ -209,6 +209,17 @@ class CageSpec:
                 f"{self.path}.separation.above_contact: cage type {self.type!r} has no contact separation to start from"
             ]
         self.__dict__["family"] = family
+        reach = family.separation_range()
+        if reach is not None:
+            low, high = reach
+            outside = [s for s in self.separation.values if not low - 1e-12 <= s <= high + 1e-12]
+            if outside:
+                del self.__dict__["family"]
+                self.__dict__.pop("separation", None)
+                return [
+                    f"{self.path}.separation: the effectors reach separations from {_fmt(low)} to {_fmt(high)} "
+                    f"only, got {_fmt(outside[0])}"
+                ]
         return []
 
     @functools.cached_property

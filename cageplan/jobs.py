@@ -45,6 +45,7 @@ class QueryJob:
     scene: object
     settings: QuerySettings
     exact_hold: tuple | None = None  #: (polygon, start (x, y, yaw), rigid discs, soft discs) for the exact planar hold
+    row_fields: tuple = ()  #: (name, value) pairs the family adds to every row (a hand's d_tip and D)
 
     @property
     def key(self) -> tuple:
@@ -54,6 +55,7 @@ class QueryJob:
 def jobs_for(cage, separation: float) -> list[QueryJob]:
     """The ``trials`` seeded queries of one cage at one separation."""
     scene = cage.family.scene(separation)
+    extra = tuple(cage.family.row_fields(separation).items())
     jobs = []
     for trial in range(cage.planner.trials):
         seed = cage.planner.seed + trial
@@ -72,7 +74,9 @@ def jobs_for(cage, separation: float) -> list[QueryJob]:
         )
         exact = _exact_hold_problem(cage, separation) if trial == 0 else None
         jobs.append(
-            QueryJob(cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings, exact)
+            QueryJob(
+                cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings, exact, extra
+            )
         )
     return jobs
 
@@ -147,6 +151,7 @@ def execute(job: QueryJob) -> QueryRow:
         soft_samples=None if hold is None else hold.samples,
         soft_loose=None if hold is None else hold.loose,
         soft_exact=exact,
+        **dict(job.row_fields),
         config_hash=job.config_hash,
     )
 

@@ -154,6 +154,14 @@ class CageFamily:
         """The probe families worth trying for this cage type (:data:`cageplan.probes.DEFAULT_PROBES`)."""
         return DEFAULT_PROBES
 
+    def row_fields(self, separation: float) -> dict:
+        """Values this cage type adds to every row at ``separation`` (fields of :class:`~cageplan.rows.QueryRow`)."""
+        return {}
+
+    def separation_range(self) -> tuple | None:
+        """``(low, high)``: the separations the effectors can reach, or ``None`` when any is reachable."""
+        return None
+
     def scene(self, separation: float) -> Scene:
         return Scene(
             object=self.object,

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import ConfigError, GeometryError
-from .geometry.shapes import PRIMITIVE_PARAMS, Shape
+from .geometry.shapes import PRIMITIVE_PARAMS, Shape, unmet_bounds
 from .geometry.transforms import pose_matrix, quat_to_matrix, rpy_to_matrix
 from .limits import DEFAULT_LIMITS, Limits
 
@@ -400,13 +400,16 @@ def parse_primitive(problems: Problems, path: str, raw) -> Shape | None:
         )
         ok = ok and value is not None
         values[name] = value
-    if ok and kind == "torus" and values["minor_radius"] >= values["major_radius"]:
-        problems.add(
-            _join(path, "minor_radius"),
-            f"must be < major_radius ({_fmt(values['major_radius'])}), got {_fmt(values['minor_radius'])}",
-        )
+    for name, bound in unmet_bounds(kind, values) if ok else ():  # torus: minor < major; tube, cup: inner < outer...
+        problems.add(_join(path, name), f"must be < {bound} ({_fmt(values[bound])}), got {_fmt(values[name])}")
         ok = False
-    return Shape.primitive(kind, **values) if ok else None
+    if not ok:
+        return None
+    try:
+        return Shape.primitive(kind, **values)
+    except GeometryError as exc:  # a wall too thin for the tessellation
+        problems.add(path, str(exc))
+        return None
 
 
 def parse_body(problems: Problems, path: str, raw, index: int, *, moving: bool) -> BodySpec | None:

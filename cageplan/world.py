@@ -26,7 +26,7 @@ log = logging.getLogger(__name__)
 
 
 #: Shapes FCL sees as surfaces (BVH meshes) rather than solids.
-SURFACE_KINDS = ("mesh", "torus")
+SURFACE_KINDS = ("mesh", "torus", "ellipsoid", "tube", "cup", "dumbbell", "bulb")
 
 
 def fcl_geometries(shape: Shape) -> list:

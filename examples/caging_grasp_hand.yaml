@@ -1,49 +1,59 @@
 # Caging-based grasping with the articulated hand (Maeda et al.): two or three fingers on a flat palm, circularly
 # symmetric about the palm's vertical axis; each finger three cuboid links (6 x 4 mm, 24, 10 and 10 mm long) with
-# two rotary joints, both bent by the same angle theta, each link covered by a cylindrical soft part of radius 4 mm
-# (a soft layer of 4 - 3 = 1 mm around the rigid link; the escape queries see only the rigid links and the palm).
+# two rotary joints, both bent by the same angle theta, each link covered by a cylindrical soft part of radius 6 mm
+# (a soft layer of 6 - 3 = 3 mm around the rigid link; the escape queries see only the rigid links and the palm).
 # s is the fingertip distance d_tip: between the two tips, or the side of the three tips' triangle
-# (cageplan/analytic/hand.py states the joint law). For the torus (tube radius r = 6 mm) the paper's conditions are
-# reported beside the verdicts: condition_rigid = 2r = 12 mm (eq. 3, d_tip <= 2r), condition_soft = 2r + 2 r_s
-# = 20 mm (eq. 4, D = d_tip - 2 r_s < 2r) and object_inside (the loop through palm and fingers links the torus).
-# The torus lies flat, its tube across the hand's axis: one finger through its hole, the others outside it.
+# (cageplan/analytic/hand.py states the joint law); D = d_tip - 2 r_s is the distance between the soft parts.
+# For the torus (tube radius r = 6 mm) the paper's conditions are reported beside the verdicts: condition_rigid = 2r
+# = 12 mm (eq. 3, d_tip <= 2r), condition_soft = 2r + 2 r_s = 24 mm (eq. 4, D = d_tip - 2 r_s < 2r) and
+# object_inside (the loop through palm and fingers links the torus). The torus lies flat, its tube across the hand's
+# axis: one finger through its hole, the others outside it.
+# contact_separation is where a rigid link first touches the object as the hand closes from open (none for the torus:
+# its tube sits between the fingers), soft_contact_max where the soft parts of some finger stop pressing on it, and
+# grasp_max the largest caged separation at which no pose sampled inside the cage is loose.
+# The ball and the can (diameter 30 mm) start at that first touch: s is measured above it (above_contact).
 units: m
 display_units: mm
 planner: {checks: 20000, time_limit: 30.0, trials: 1}
 definitions:
   two: &two {fingers: 2, base_radius: 0.02, link_lengths: [0.024, 0.01, 0.01], link_width: 0.006,
-             link_thickness: 0.004, soft_radius: 0.004, centre: [0, 0]}
+             link_thickness: 0.004, soft_radius: 0.006, centre: [0, 0]}
   three: &three {fingers: 3, base_radius: 0.02, link_lengths: [0.024, 0.01, 0.01], link_width: 0.006,
-                 link_thickness: 0.004, soft_radius: 0.004, centre: [0, 0]}
+                 link_thickness: 0.004, soft_radius: 0.006, centre: [0, 0]}
 objects:
   ring: {primitive: {type: torus, major_radius: 0.03, minor_radius: 0.006}}
   ball: {primitive: {type: sphere, radius: 0.015}}
-  can: {primitive: {type: cylinder, radius: 0.012, height: 0.02}}
+  can: {primitive: {type: cylinder, radius: 0.015, height: 0.02}}
 cages:
   - name: ring-two-finger
     type: hand
     object: ring
     object_pose: {position: [-0.03, 0, 0]}   # finger 2 (at -x) through the hole, finger 1 outside
     hand: *two
-    separation: {start: 0.008, stop: 0.04, step: 0.008}
+    separation: {start: 0.006, stop: 0.024, step: 0.002}
   - name: ring-three-finger
     type: hand
     object: ring
     object_pose: {position: [0.03, 0, 0]}    # finger 1 (at +x) through the hole, fingers 2 and 3 outside
     hand: *three
-    separation: {start: 0.008, stop: 0.032, step: 0.008}
+    separation: {start: 0.006, stop: 0.028, step: 0.002}
   - name: ball-two-finger
     type: hand
     object: ball
     hand: *two
-    separation: {start: 0.02, stop: 0.04, step: 0.01}   # at 0.01 the bent links cut into the ball
+    separation: {above_contact: [0.0, 0.016], step: 0.002}
   - name: ball-three-finger
     type: hand
     object: ball
     hand: *three
-    separation: {start: 0.018, stop: 0.034, step: 0.008}
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
+  - name: can-two-finger
+    type: hand
+    object: can
+    hand: *two
+    separation: {above_contact: [0.0, 0.016], step: 0.002}
   - name: can-three-finger
     type: hand
     object: can
     hand: *three
-    separation: {start: 0.01, stop: 0.034, step: 0.008}
+    separation: {above_contact: [0.0, 0.024], step: 0.002}

@@ -8,6 +8,11 @@
 # For the ball the paper's sufficient conditions are reported beside the verdicts (cageplan/analytic/jaws.py):
 # condition_rigid = sqrt(2) (2R + 2r) = 65.05 mm (eq. 5, the gap between neighbouring posts reaches the ball's
 # diameter; escapes are certified from 65.2 mm), condition_soft = 2 (R + r_s) = 52 mm (eq. 6).
+# The hollow cylinder (tube), the bottomed one (cup), the dumbbell and the bulb are primitives with a convex
+# decomposition (cageplan/geometry/revolve.py); the paper gives no condition for them. The tube and the cup stand
+# upright (the cup open at the top); the dumbbell and the bulb lie along x, and the cylindrical jaws close on the
+# dumbbell's bar between its spheres (opening_ratio 0.25: 8.75 mm from the bar's axis when the posts touch the spheres;
+# its fingers pass 4 mm above and below it, out of reach of their 3 mm soft parts).
 units: m
 display_units: mm
 planner: {checks: 20000, time_limit: 30.0, trials: 1}
@@ -21,6 +26,10 @@ objects:
   ball: {primitive: {type: sphere, radius: 0.02}}
   cuboid: {primitive: {type: box, extents: [0.04, 0.03, 0.025]}}
   ring: {primitive: {type: torus, major_radius: 0.02, minor_radius: 0.007}}
+  tube: {primitive: {type: tube, outer_radius: 0.02, inner_radius: 0.014, height: 0.03}}
+  cup: {primitive: {type: cup, outer_radius: 0.02, inner_radius: 0.016, height: 0.03, bottom: 0.004}}
+  dumbbell: {primitive: {type: dumbbell, sphere_radius: 0.012, bar_radius: 0.005, bar_length: 0.016}}
+  bulb: {primitive: {type: bulb, radius: 0.016, neck_radius: 0.006, neck_length: 0.014}}
 cages:
   - name: ball-four-jaw
     type: jaws
@@ -37,4 +46,26 @@ cages:
     type: jaws
     object: ring
     jaws: *ring_gripper
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
+  - name: tube-four-jaw
+    type: jaws
+    object: tube
+    jaws: *gripper
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
+  - name: cup-four-jaw
+    type: jaws
+    object: cup
+    jaws: *gripper
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
+  - name: dumbbell-four-jaw
+    type: jaws
+    object: dumbbell
+    object_pose: {rpy: [0, 90, 0]}          # its axis along x: 64 mm from end to end
+    jaws: {count: 4, link_radius: 0.003, soft_radius: 0.006, finger_length: 0.03, opening_ratio: 0.25, clearance: 0.004}
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
+  - name: bulb-four-jaw
+    type: jaws
+    object: bulb
+    object_pose: {rpy: [0, 90, 0]}          # the neck toward +x
+    jaws: {count: 4, link_radius: 0.003, soft_radius: 0.006, finger_length: 0.02, opening_ratio: 0.7}
     separation: {above_contact: [0.0, 0.024], step: 0.002}

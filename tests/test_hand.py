@@ -143,14 +143,16 @@ def test_the_finger_loop_threads_the_torus_and_misses_one_beside_it(write_config
     hand = family.kinematics
     pose = family.object.pose
     assert all(torus_inside(hand, hand.theta_of(s), R, pose) for s in (8.0, 16.0, 40.0))
-    beside = family_of(write_config, pose="    object_pose: {position: [60, 0, 0]}")
+    beside = family_of(write_config, pose="    object_pose: {position: [61, 0, 0]}")  # its tube 1 clear of finger 1
     assert beside.analytic["object_inside"] is False
     # upright in the plane x = 0, between the fingers: hanging with its top tube on the closed tips, it is threaded;
-    # 50 lower, the tips are above its hole and the loop misses it
+    # 50 lower, the tips are above its hole and the loop misses it (a hand that high cannot close around it at all:
+    # building refuses it, test_fingers_too_short_to_reach_below_the_object_cannot_close)
     hanging = family_of(write_config, pose="    object_pose: {position: [0, 0, -30], rpy: [0, 90, 0]}")
     assert hanging.analytic["object_inside"] is True
-    below = family_of(write_config, pose="    object_pose: {position: [0, 0, -80], rpy: [0, 90, 0]}")
-    assert below.analytic["object_inside"] is False
+    below = hanging.object.pose.copy()
+    below[2, 3] -= 50.0
+    assert not any(torus_inside(hand, hand.theta_of(s), R, below) for s in (8.0, 16.0, 40.0))
 
 
 # -- the oracle: escape queries against eq. (3) ----------------------------------------------------------------------
@@ -211,6 +213,101 @@ def test_a_palm_too_small_for_the_finger_bases(write_config):
     ]
 
 
+def test_an_open_hand_overlapping_the_object_is_refused_naming_its_bodies(write_config):
+    ball = "{primitive: {type: sphere, radius: 25}}"  # the straight fingers, 20 from the axis, cut into it
+    config = load_config(write_config(hand_text(obj=ball, pose="")))
+    with pytest.raises(ConfigError) as error:
+        config.build()
+    assert error.value.problems == [
+        "cages[0].hand: finger1_link1, finger1_link2, finger2_link1, finger2_link2, palm overlap object 'ring' at its "
+        "start with the fingers straight (s = d_tip = 40); expected the open hand clear of the object (move the "
+        "object, the hand's centre or palm.height, or change base_radius)"
+    ]
+    ball = "{primitive: {type: sphere, radius: 15}}"  # clear of the fingers, but its top is above the palm at z = 12
+    config = load_config(write_config(hand_text(obj=ball, pose="")))
+    with pytest.raises(ConfigError) as error:
+        config.build()
+    assert error.value.problems == [
+        "cages[0].hand.palm.height: palm overlaps object 'ring' at its start with the fingers straight (s = d_tip = "
+        "40); expected the open hand clear of the object (move the object, the hand's centre or palm.height, or "
+        "change base_radius)"
+    ]
+
+
+def test_fingers_too_short_to_reach_below_the_object_cannot_close(write_config):
+    short = TWO.replace("[24, 10, 10]", "[5, 5, 5]").replace("palm: {height: 12}", "palm: {}")
+    config = load_config(write_config(hand_text(short, obj="{primitive: {type: sphere, radius: 15}}", pose="")))
+    with pytest.raises(ConfigError) as error:
+        config.build()
+    # the palm's default height: the ball's top (15) plus 2 h = 6
+    assert error.value.problems == [
+        "cages[0].hand.link_lengths: the straight fingertips reach down to z = 6, not below the middle of object "
+        "'ring' (z = 0), so the fingers cannot close around it; expected l1 + l2 + l3 > 21 (the palm's underside at "
+        "z = 21), got 15"
+    ]
+
+
+def inner_corner(theta: float) -> float:
+    """How far from the axis the tip link's inner corner is: rho_tip - (thickness / 2) cos 2θ (the link 4 thick)."""
+    return B - 10.0 * math.sin(theta) - 10.0 * math.sin(2 * theta) - 2.0 * math.cos(2 * theta)
+
+
+def closing_to(corner: float) -> float:
+    """The d_tip = 2 rho_tip at which the inner corner reaches ``corner`` (bisection on the closed form)."""
+    lo, hi = 0.0, 0.8  # the corner moves inward monotonically here
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if inner_corner(mid) > corner else (lo, mid)
+    theta = 0.5 * (lo + hi)
+    return 2.0 * (B - 10.0 * math.sin(theta) - 10.0 * math.sin(2 * theta))
+
+
+def test_closing_on_a_block_first_touch_and_the_loss_of_soft_contact_in_closed_form(write_config):
+    # a block 16 wide (faces at x = +-8), deep along y and 40 tall below z = 0: closing, the tips' inner corners are
+    # the hand's innermost points, so a rigid link first touches where they reach x = 8, and the soft parts (2 thick)
+    # stop pressing where they are 2 farther out
+    block = "{primitive: {type: box, extents: [16, 100, 40]}}"
+    family = family_of(write_config, obj=block, pose="    object_pose: {position: [0, 0, -20]}")
+    assert family.contact_separation == pytest.approx(closing_to(8.0), abs=1e-5)  # 18.912
+    assert family.soft_contact_max == pytest.approx(closing_to(10.0), abs=1e-5)  # 23.348
+    assert family.scene(family.contact_separation + 1e-4).effectors  # the hand is built on either side of contact
+    fields = family.row_fields(20.0)
+    assert fields == {"d_tip": pytest.approx(20.0), "D": pytest.approx(10.0)}  # D = d_tip - 2 r_s, r_s = 5
+
+
+def test_rows_carry_d_tip_and_d_and_older_rows_still_read():
+    from cageplan.rows import QueryRow
+
+    base = {"cage": "c", "object": "o", "separation": 16.0, "trial": 0, "seed": 1, "planner": "RRT"}
+    old = QueryRow.from_dict({**base, "verdict": "no_escape_found"})
+    assert old.d_tip is None and old.D is None
+    row = QueryRow.from_dict({**base, "verdict": "escaped", "d_tip": 16.0, "D": 6.0})
+    assert (row.d_tip, row.D) == (16.0, 6.0) and QueryRow.from_dict(row.to_dict()) == row
+    names = list(row.to_dict())
+    assert names[-3:] == ["d_tip", "D", "config_hash"]
+
+
+def test_the_jobs_of_a_hand_cage_carry_d_tip_and_d_into_their_rows(write_config):
+    from cageplan.jobs import jobs_for
+
+    cage = load_config(write_config(hand_text())).cages[0]
+    job = jobs_for(cage, 16.0)[0]
+    d_tip, gap = cage.family.distances(16.0)
+    assert dict(job.row_fields) == {"d_tip": d_tip, "D": gap}
+    assert d_tip == pytest.approx(16.0)
+
+
+def test_a_separation_the_fingers_cannot_reach_is_refused_at_build_time(write_config):
+    low, high = HandKinematics(2, B, LENGTHS).separation_range()
+    text = hand_text().replace("separation: {values: [16]}", "separation: {values: [16, 500]}")
+    config = load_config(write_config(text))
+    with pytest.raises(ConfigError) as error:
+        config.build()
+    assert error.value.problems == [
+        f"cages[0].separation: the effectors reach separations from {low:.6g} to {high:.6g} only, got 500"
+    ]
+
+
 # -- the example -----------------------------------------------------------------------------------------------------
 
 
@@ -221,14 +318,19 @@ def test_the_example_parses_and_builds():
         ("ring-three-finger", "ring", "hand", 3),
         ("ball-two-finger", "ball", "hand", 2),
         ("ball-three-finger", "ball", "hand", 3),
+        ("can-two-finger", "can", "hand", 2),
         ("can-three-finger", "can", "hand", 3),
     ]
     assert all(c.planner.checks == 20_000 and c.planner.trials == 1 for c in config.cages)
     families = [c.family for c in config.cages]
     for family in families[:2]:
         assert family.analytic["condition_rigid"] == pytest.approx(0.012)
-        assert family.analytic["condition_soft"] == pytest.approx(0.020)
+        assert family.analytic["condition_soft"] == pytest.approx(0.024)
         assert family.analytic["object_inside"] is True
+        assert family.contact_separation is None  # the tube lies between the fingers: no link touches it closing
+    for cage, family in zip(config.cages[2:], families[2:]):  # ball and can: s from the first touch
+        assert family.contact_separation is not None and family.soft_contact_max > family.contact_separation
+        assert cage.separation.values[0] == pytest.approx(family.contact_separation, abs=1e-9)
     for cage, family in zip(config.cages, families):
         for s in cage.separation.values:
             assert len(family.scene(s).effectors) == 3 * cage.params.fingers + 1

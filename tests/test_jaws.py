@@ -256,6 +256,27 @@ def test_short_fingers_let_the_ball_slip_past_their_tips_before_d_tip_reaches_2r
     assert result.path[-1, 2] < result.path[0, 2] - R  # out through the bottom
 
 
+@pytest.mark.parametrize(
+    "obj",
+    [
+        "{primitive: {type: tube, outer_radius: 20, inner_radius: 14, height: 30}}",
+        "{primitive: {type: cup, outer_radius: 20, inner_radius: 16, height: 30, bottom: 4}}",
+    ],
+)
+def test_an_upright_tube_or_cup_is_caged_like_a_ball_of_its_outer_radius(write_config, obj):
+    # the posts' gap is what bounds a disc's way out (the paper's eq. 5 for a ball of the same radius, read in the
+    # plane: neighbouring posts s / sqrt(2) apart, 2r thick): caged 3 mm below it, out between two posts 3 mm above
+    family = family_of(write_config, obj=obj)
+    assert family.contact_separation == pytest.approx(2 * (R + LINK), abs=1e-5)  # the posts on the outer wall
+    assert family.soft_contact_max == pytest.approx(2 * (R + SOFT), abs=1e-5)  # their soft parts leave it
+    caged = query(family, WALLS - 3.0)
+    assert caged.verdict is Verdict.NO_ESCAPE_FOUND, caged.message
+    wide = query(family, WALLS + 3.0)
+    assert wide.verdict is Verdict.ESCAPED, wide.message
+    out = wide.path[-1, :2] - wide.path[0, :2]
+    assert abs(abs(out[0]) - abs(out[1])) < 0.25 * np.linalg.norm(out)  # out along a diagonal, between two posts
+
+
 def test_the_two_jaw_gripper_does_not_cage_a_ball(write_config):
     family = family_of(write_config, "{count: 2, link_radius: 3, finger_length: 20}")
     assert [b.name for b in family.effectors_at(50.0)] == [
@@ -302,9 +323,20 @@ def test_the_example_parses_and_builds():
         ("ball-four-jaw", "ball", "jaws", 4),
         ("cuboid-four-jaw", "cuboid", "jaws", 4),
         ("ring-four-jaw", "ring", "jaws", 4),
+        ("tube-four-jaw", "tube", "jaws", 4),
+        ("cup-four-jaw", "cup", "jaws", 4),
+        ("dumbbell-four-jaw", "dumbbell", "jaws", 4),
+        ("bulb-four-jaw", "bulb", "jaws", 4),
     ]
     assert all(c.planner.checks == 20_000 and c.planner.trials == 1 for c in config.cages)
-    ball, cuboid, ring = (c.family for c in config.cages)
+    ball, cuboid, ring, tube, cup, dumbbell, bulb = (c.family for c in config.cages)
+    for family in (tube, cup):  # the posts touch the outer wall, and their soft parts leave it 6 mm later
+        assert family.contact_separation == pytest.approx(2 * (0.02 + 0.003), abs=1e-6)
+        assert family.soft_contact_max == pytest.approx(2 * (0.02 + 0.006), abs=1e-6)
+    # along x: the posts on the spheres' ends (64 mm apart; the bulb's 46), the dumbbell's cylindrical jaws on its bar
+    assert dumbbell.contact_separation == pytest.approx(0.064 + 0.006, abs=1e-6)
+    assert dumbbell.soft_contact_max == pytest.approx(0.064 + 0.012, abs=1e-6)
+    assert bulb.contact_separation == pytest.approx(0.046 + 0.006, abs=1e-6)
     assert ball.analytic["condition_rigid"] == pytest.approx(math.sqrt(2.0) * 0.046)
     assert ball.soft_contact_max == pytest.approx(0.052, abs=1e-8)
     assert cuboid.contact_separation == pytest.approx((0.03 + 0.006) / 0.75, abs=1e-6)  # the cylindrical jaws

@@ -188,7 +188,9 @@ def test_a_planar_robots_batch_holds_by_the_exact_check(write_config, tmp_path):
 
     tee = "{type: t_shape, bar_width: 0.110, bar_height: 0.025, stem_width: 0.025, stem_height: 0.075}"
     lmn = "{positions: [[0.0, 0.05297], [-0.0327, -0.01243], [0.0327, -0.01243]]}"
-    text = robots_config(tee, lmn, "{r_rigid: 0.02, r_soft: 0.025}").replace("{values: [0.01]}", "{values: [0.004, 0.008]}")
+    text = robots_config(tee, lmn, "{r_rigid: 0.02, r_soft: 0.025}").replace(
+        "{values: [0.01]}", "{values: [0.004, 0.008]}"
+    )
     (summary,), rows = Runner(load_config(write_config(text)), tmp_path / "out").run()
     assert [(row.separation, row.verdict, row.soft_exact) for row in rows] == [
         (0.004, Verdict.NO_ESCAPE_FOUND, "held"),
@@ -196,3 +198,62 @@ def test_a_planar_robots_batch_holds_by_the_exact_check(write_config, tmp_path):
     ]
     assert all(row.soft_samples is None for row in rows)  # the exact check replaces the sampling
     assert summary.grasp_max == 0.004 and summary.caged_max == 0.008
+
+
+CROSS = "{type: cross_shape, arm_length: 0.110, arm_width: 0.025}"
+CROSS_RAYS = "{rays: {angles: [45, 135, 225]}}"
+
+
+def test_the_sampled_position_margin_is_checked_by_the_oracle_and_by_escape_queries(write_config):
+    """The cross among three robots (no closed form): the margin the samples keep, and its worst draw queried."""
+    import shapely
+
+    from cageplan.cages.robots import MARGIN_TOLERANCE, margin_separation
+    from cageplan.planar.free_space import Disc, HoldVerdict, PlanarVerdict, planar_escape, soft_hold
+
+    text = robots_config(CROSS, CROSS_RAYS, "{r_rigid: 0.02, r_soft: 0.025}") + "    margin: {samples: 12, seed: 3}\n"
+    family = load_config(write_config(text)).cages[0].family
+    margin = family.margin
+    assert family.analytic["position_margin"] == margin.margin and family.analytic["position_margin_samples"] == 12
+    assert margin.directions.shape == (12, 3, 2) and np.all(np.linalg.norm(margin.directions, axis=2) <= 1.0)
+    assert 0.002 < margin.margin < 0.01 and margin.failing - margin.margin <= MARGIN_TOLERANCE * 0.02 + 1e-12
+
+    def discs(scene, radius):
+        return [Disc(tuple(map(float, b.pose[:2, 3])), radius) for b in scene.effectors]
+
+    # every robot is the margin clear of the cross before it is moved, so no draw pushes a robot into it
+    placed = shapely.affinity.translate(family.polygon, *family.start[:2])
+    separation = margin_separation(family, family.polygon, margin.margin)
+    assert min(placed.distance(shapely.Point(p)) for p in family.robot_positions(separation)) - 0.02 >= margin.margin
+    # at the margin every draw is held (the oracle proves cage and hold), and the planner finds no way out of the worst
+    for k in range(12):
+        scene = family.margin_scene(sample=k)
+        assert soft_hold(family.polygon, family.start, discs(scene, 0.02), discs(scene, 0.025),
+                         yaw_step=math.radians(1.0)).verdict is HoldVerdict.HELD  # fmt: skip
+    worst = family.margin_scene()
+    assert escape(worst, planar()).verdict is Verdict.NO_ESCAPE_FOUND
+    # the worst draw grown until the strict oracle proves an escape: there the planner finds it too
+    error = margin.failing
+    while planar_escape(family.polygon, family.start, discs(family.margin_scene(error), 0.02)).strict.verdict \
+            is not PlanarVerdict.ESCAPES:  # fmt: skip
+        error += 0.002
+        assert error < 0.02
+    found = escape(family.margin_scene(error), planar())
+    assert found.verdict is Verdict.ESCAPED, (error, found.message)
+
+
+def test_margin_config_errors(write_config):
+    text = robots_config(CROSS, CROSS_RAYS) + "    margin: {samples: 0, seed: -1}\n"
+    with pytest.raises(ConfigError) as error:
+        load_config(write_config(text))
+    assert error.value.problems == ["cages[0].margin.samples: must be a whole number from 1 to 256, got 0"]
+    box = robots_config(CROSS, CROSS_RAYS).replace(
+        "plate: {polygon: " + CROSS + ", thickness: 0.004}",
+        "plate: {primitive: {type: box, extents: [0.1, 0.1, 0.01]}}",
+    )
+    config = load_config(write_config(box + "    margin: {}\n"))
+    with pytest.raises(ConfigError) as error:
+        config.build()
+    assert error.value.problems == [
+        "cages[0].margin: samples the planar oracle, which needs a polygon: object; object 'plate' is not one"
+    ]

@@ -26,7 +26,19 @@ def probe(scene, axes):
     pose = scene.object.pose
     start = np.concatenate([pose[:3, 3], matrix_to_quat(pose[:3, :3])])
     center, radius = scene.effector_sphere()
-    return run_probes(world.is_free, world.clearance, start, axes, center, radius + 0.03, 0.02, 5e-4, 1e-6, 200_000)
+    return run_probes(
+        world.is_free,
+        world.clearance,
+        start,
+        axes,
+        center,
+        radius + 0.03,
+        0.02,
+        5e-4,
+        1e-6,
+        200_000,
+        separations=world.separations(),
+    )
 
 
 @pytest.mark.parametrize("offset, escapes", [(-0.001, False), (0.001, True)])
@@ -35,8 +47,9 @@ def test_sphere_slides_out_between_two_pins_iff_the_gap_exceeds_its_diameter(off
     outcome = probe(scene, [DIAGONAL])
     assert outcome.escaped is escapes
     if escapes:
-        # the widest start for the slide: lifted off the table, halfway to the palm
-        assert outcome.description.startswith("probe: 0.009004 along (0, 0, 1), then out along (0.707, 0.707, 0)")
+        # straight out between two pins, rolling on the table: the first family tried
+        assert outcome.description == "probe: straight out along (0.707, 0.707, 0)"
+        assert outcome.certify_steps < 10  # directional advancement: the table's slab is not spent by the slide
         slide = outcome.path[2, :3] - outcome.path[1, :3]
         assert np.allclose(slide / np.linalg.norm(slide), DIAGONAL)
         assert outcome.min_clearance > 0

@@ -23,9 +23,20 @@ thickness ``soft_radius - h``, ``h = max(link_width, link_thickness) / 2``
 
 Defaults: ``palm.height``: the object's top plus ``clearance`` (default
 ``2 h``); ``palm.thickness``: ``2 h``; ``palm.size``: ``2 base_radius + 4 h``;
-``palm.shape``: ``cylinder``. Collisions between the hand's own links, and
-the object's start against the hand, are not checked; no contact separation
-is searched.
+``palm.shape``: ``cylinder``. Collisions between the hand's own links are not
+checked.
+
+Building checks what the numbers alone cannot, as the jaws do: the open hand
+(fingers straight, ``s = d_tip(0)``) must be clear of the object at its start,
+and the straight fingertips must reach below the middle of the object's
+bounds (else the links are too short to close around it). Closing from open,
+``contact_separation`` is the separation at which a rigid link first touches
+the object (``None`` when none does down to the most bent fingers), and with
+soft parts ``soft_contact_max`` is the largest separation at which every
+finger (some soft part of it) presses on the object at its start
+(:func:`cageplan.cages.jaws.groups_soft_contact_max`, searched from the
+contact separation, else from the smallest one). :meth:`HandFamily.row_fields`
+gives a row's ``d_tip`` and ``D`` (:class:`~cageplan.rows.QueryRow` fields).
 
 For a torus the paper's references are reported beside the verdicts:
 ``condition_rigid`` (eq. 3), ``condition_soft`` (eq. 4) and
@@ -41,13 +52,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..analytic.hand import HandKinematics, torus_conditions
+from ..bisection import bisect_transition, step_until_fails
 from ..errors import GeometryError
 from ..geometry.shapes import Shape
 from ..geometry.transforms import pose_matrix
 from ..scene import Body, CageFamily, centred_object
 from ..schema import _fmt
 from .base import CageParams, build_error, static_bodies
-from .jaws import world_bounds
+from .jaws import ObjectProbe, groups_soft_contact_max, world_bounds
 
 log = logging.getLogger(__name__)
 
@@ -114,6 +126,21 @@ class HandFamily(CageFamily):
     def distances(self, separation: float) -> tuple[float, float]:
         """``(d_tip, D)`` at a separation (:meth:`~cageplan.analytic.hand.HandKinematics.distances`)."""
         return self.kinematics.distances(separation)
+
+    def row_fields(self, separation: float) -> dict:
+        """What every query row of this cage carries besides its verdict: ``d_tip`` and ``D`` (:meth:`distances`).
+
+        Returns
+        -------
+        fields : dict
+            ``{"d_tip": float, "D": float}``, :class:`~cageplan.rows.QueryRow` fields.
+        """
+        d_tip, gap = self.distances(separation)
+        return {"d_tip": d_tip, "D": gap}
+
+    def separation_range(self) -> tuple:
+        """``(low, high)`` fingertip distances the fingers can reach (:meth:`HandKinematics.separation_range`)."""
+        return self.kinematics.separation_range()
 
     def links_at(self, separation: float) -> tuple:
         """The fingers' links at separation ``s`` (without the palm).
@@ -271,6 +298,15 @@ class HandCageType:
             soft_layer=0.0 if params.soft_radius is None else params.soft_radius - half,
             palm=palm,
         )
+        probe = ObjectProbe(family.object)
+        low, high = kinematics.separation_range()
+        _check_open_hand(family, base, obj.name, high, probe, bounds)
+        contact = _contact_separation(family, probe, low, high)
+        family = replace(family, contact_separation=contact)
+        if family.soft_layer > 0:
+            start = low if contact is None else contact
+            soft = groups_soft_contact_max(family, start, probe, "the fingers' soft parts", within=high)
+            family = replace(family, soft_contact_max=soft)
         analytic = {}
         if obj.shape.kind == "torus":
             analytic = torus_conditions(
@@ -279,7 +315,57 @@ class HandCageType:
                 obj.shape.param("major_radius"),
                 np.asarray(object_pose, dtype=np.float64),
             )
-        low, high = kinematics.separation_range()
         analytic = {**analytic, "separation_min": low, "separation_max": high}
-        log.debug("hand %s: palm at z=%.6g, separations %.6g to %.6g, %s", params.path, z_palm, low, high, analytic)
+        log.debug(
+            "hand %s: palm at z=%.6g, separations %.6g to %.6g, contact at s=%s, %s",
+            params.path,
+            z_palm,
+            low,
+            high,
+            contact,
+            analytic,
+        )
         return replace(family, analytic=analytic)
+
+
+def _check_open_hand(family: HandFamily, base: str, name: str, high: float, probe: ObjectProbe, bounds) -> None:
+    """Refuse a hand that overlaps the object when open, or whose straight fingers end above the object's middle."""
+    hits = [body.name for body in family.effectors_at(high) if probe.overlaps(body)]
+    if hits:
+        key = f"{base}.palm.height" if hits == ["palm"] else base
+        raise build_error(
+            key,
+            f"{', '.join(hits)} overlap{'s' if len(hits) == 1 else ''} object {name!r} at its start with the fingers "
+            f"straight (s = d_tip = {high:.6g}); expected the open hand clear of the object (move the object, the "
+            "hand's centre or palm.height, or change base_radius)",
+        )
+    kin = family.kinematics
+    tip = kin.z_palm - sum(kin.link_lengths)
+    middle = 0.5 * float(bounds[0, 2] + bounds[1, 2])
+    if tip >= middle:
+        raise build_error(
+            f"{base}.link_lengths",
+            f"the straight fingertips reach down to z = {tip:.6g}, not below the middle of object {name!r} "
+            f"(z = {middle:.6g}), so the fingers cannot close around it; expected l1 + l2 + l3 > "
+            f"{kin.z_palm - middle:.6g} (the palm's underside at z = {kin.z_palm:.6g}), "
+            f"got {sum(kin.link_lengths):.6g}",
+        )
+
+
+def _contact_separation(family: HandFamily, probe: ObjectProbe, low: float, high: float) -> float | None:
+    """Closing from open (``s = high``), the separation at which a rigid link first touches the object.
+
+    Steps of a quarter of the links' half-size ``h`` in ``d_tip``, then bisection to ``1e-7`` of the object's
+    radius; ``None`` when no link touches down to ``low``.
+    """
+    scale = family.object.shape.bounding_center_radius()[1]
+
+    def clear(separation: float) -> bool:
+        return not any(probe.overlaps(link) for link in family.links_at(separation))
+
+    step = 0.25 * family.kinematics.half_size
+    inward = step_until_fails(lambda s: clear(max(s, low)), high, -step, high - low + step)
+    if inward is None:
+        return None
+    fails = max(inward.fails, low)
+    return bisect_transition(clear, inward.holds, fails, 1e-7 * scale).holds

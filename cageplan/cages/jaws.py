@@ -58,8 +58,9 @@ For a sphere, the paper's conditions are reported beside the verdicts
 ``d_tip`` and ``d_soft``): ``condition_rigid`` (the largest ``s`` for which
 eq. 5 holds), ``condition_soft`` (eq. 6) and ``object_inside``.
 
-Hollow and solid cylinders, cups, dumbbells and bulbs are not generated here
-yet: give them as meshes.
+Any object works; tubes, cups, dumbbells and bulbs are primitives
+(:mod:`cageplan.geometry.revolve`), and only a sphere has the paper's
+conditions.
 """
 
 from __future__ import annotations
@@ -494,12 +495,35 @@ def _contact_separation(family: JawsFamily, bounds: np.ndarray, base: str, probe
     return transition.holds
 
 
-def jaw_compressions(family: JawsFamily, separation: float, probe: ObjectProbe | None = None) -> dict:
-    """Each jaw's largest soft compression by the object at its start.
+def group_compressions(links, probe: ObjectProbe) -> dict:
+    """Each group's largest soft compression by the object at its start, a group being the links of one jaw or finger.
 
     A soft layer of thickness ``t`` around a core at distance ``d`` from the
-    object is compressed by ``t - d`` (:mod:`cageplan.soft`); a jaw presses
-    on the object when any of its links does.
+    object is compressed by ``t - d`` (:mod:`cageplan.soft`); a jaw (or a
+    hand's finger) presses on the object when any of its links does. A
+    link's group is its name up to the first ``_``: ``jaw1_post`` and
+    ``jaw1_upper`` are ``jaw1``, ``finger2_link3`` is ``finger2``.
+
+    Parameters
+    ----------
+    links : sequence of Body
+        With soft layers.
+    probe : ObjectProbe
+
+    Returns
+    -------
+    compressions : dict str -> float
+        Group -> the largest ``t - d`` over its links (positive: it presses).
+    """
+    groups: dict[str, float] = {}
+    for link in links:
+        group = link.name.split("_", 1)[0]
+        groups[group] = max(groups.get(group, -math.inf), link.soft_layer - probe.distance(link))
+    return groups
+
+
+def jaw_compressions(family: JawsFamily, separation: float, probe: ObjectProbe | None = None) -> dict:
+    """Each jaw's largest soft compression by the object at its start (:func:`group_compressions`).
 
     Parameters
     ----------
@@ -516,19 +540,52 @@ def jaw_compressions(family: JawsFamily, separation: float, probe: ObjectProbe |
     """
     if family.soft_layer <= 0:
         return {}
-    probe = probe or ObjectProbe(family.object)
-    jaws: dict[str, float] = {}
-    for link in family.links_at(separation):
-        jaw = link.name.split("_", 1)[0]
-        jaws[jaw] = max(jaws.get(jaw, -math.inf), link.soft_layer - probe.distance(link))
-    return jaws
+    return group_compressions(family.links_at(separation), probe or ObjectProbe(family.object))
+
+
+def groups_soft_contact_max(
+    family, start: float, probe: ObjectProbe, what: str, within: float | None = None
+) -> float | None:
+    """Largest separation at which every jaw (or finger) presses on the object at its start, through some soft part.
+
+    As :func:`cageplan.soft.soft_contact_max`, with the links of a group
+    taken together (:func:`group_compressions`): the search is
+    :func:`cageplan.soft.contact_limit`'s.
+
+    Parameters
+    ----------
+    family : CageFamily
+        With ``links_at(s)`` and ``soft_layer`` > 0.
+    start : float
+        Separation to search from (the contact separation).
+    probe : ObjectProbe
+    what : str
+        For the warnings ("the jaws' soft parts").
+    within : float, optional
+        The largest separation the effectors can take (a hand's straight
+        fingers): beyond it nothing presses, so a grip that holds up to there
+        reports it.
+
+    Returns
+    -------
+    soft_contact_max : float or None
+        ``None`` when some group does not press even at ``start``, or never lets go.
+    """
+    from ..soft import contact_limit
+
+    scale = family.object.shape.bounding_center_radius()[1]
+
+    def pressed(separation: float) -> bool:
+        if within is not None and separation > within:
+            return False
+        groups = group_compressions(family.links_at(separation), probe)
+        return bool(groups) and min(groups.values()) > 0.0
+
+    return contact_limit(pressed, start, scale, what)
 
 
 def jaws_soft_contact_max(family: JawsFamily, start: float = 0.0, probe: ObjectProbe | None = None) -> float | None:
-    """Largest separation at which every jaw presses on the object at its start (through some soft part).
-
-    As :func:`cageplan.soft.soft_contact_max`, with a jaw's links taken
-    together: a jaw holds the object when any of its soft parts presses on it.
+    """Largest separation at which every jaw presses on the object at its start (:func:`groups_soft_contact_max`).
 
     Parameters
     ----------
@@ -542,16 +599,7 @@ def jaws_soft_contact_max(family: JawsFamily, start: float = 0.0, probe: ObjectP
     soft_contact_max : float or None
         ``None`` when some jaw does not press even at ``start``, or never lets go.
     """
-    from ..soft import contact_limit
-
-    probe = probe or ObjectProbe(family.object)
-    scale = family.object.shape.bounding_center_radius()[1]
-
-    def pressed(separation: float) -> bool:
-        jaws = jaw_compressions(family, separation, probe)
-        return bool(jaws) and min(jaws.values()) > 0.0
-
-    return contact_limit(pressed, start, scale, "the jaws' soft parts")
+    return groups_soft_contact_max(family, start, probe or ObjectProbe(family.object), "the jaws' soft parts")
 
 
 def gripper_of(family: JawsFamily, soft_radius: float | None = None):

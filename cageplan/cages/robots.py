@@ -24,6 +24,11 @@ verdicts (:mod:`cageplan.analytic.caging_grasp`): ``condition_rigid`` (the
 largest side for which eq. 1 holds), ``condition_soft`` (eq. 2) and
 ``position_margin`` (the largest per-robot displacement that keeps both at the
 contact separation: every centre distance changes by at most twice it).
+
+Elsewhere there is no closed form, and ``margin: {samples, seed}`` samples it
+for a ``polygon:`` object (:func:`sampled_position_margin`, with the exact
+planar oracle): ``position_margin`` (``position_margin_sampled`` beside the T's
+analytic value) and ``position_margin_samples`` (the count).
 """
 
 from __future__ import annotations
@@ -35,6 +40,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..bisection import bisect_transition, step_until_fails
+from ..errors import CageplanError, GeometryError
 from ..geometry.shapes import Shape
 from ..geometry.transforms import pose_matrix
 from ..probes import DEFAULT_PROBES, ProbeKind
@@ -45,6 +51,13 @@ log = logging.getLogger(__name__)
 
 FORMATIONS = ("triangle", "positions", "rays")
 ROBOT_KEYS = ("r_rigid", "r_soft", "height")
+MARGIN_KEYS = ("samples", "seed")
+#: Default and largest number of sampled perturbations of the position margin.
+MARGIN_SAMPLES, MARGIN_SAMPLES_MAX = 16, 256
+#: Yaw step of the exact planar oracle in the margin's checks (radians), as the exact soft hold of the rows.
+MARGIN_YAW_STEP = math.radians(1.0)
+#: The margin's search, in rigid radii: first step (then doubling), largest margin looked for, bisection tolerance.
+MARGIN_FIRST_STEP, MARGIN_LIMIT, MARGIN_TOLERANCE = 1.0 / 32.0, 1.0, 1.0 / 256.0
 
 
 @dataclass(frozen=True)
@@ -68,6 +81,9 @@ class RobotsParams(CageParams):
         The triangle's turn.
     ray_angles : tuple of float
         Degrees of the rays (``rays`` formation).
+    margin_samples : int
+        Perturbations sampled for the position margin (0: not sampled).
+    margin_seed : int
     """
 
     r_rigid: float = 0.0
@@ -78,6 +94,8 @@ class RobotsParams(CageParams):
     centre: tuple | None = None
     yaw_deg: float = 0.0
     ray_angles: tuple = ()
+    margin_samples: int = 0
+    margin_seed: int = 1
 
 
 @dataclass(frozen=True)
@@ -91,6 +109,53 @@ class RobotsFamily(CageFamily):
     anchors: tuple = ()  #: (2,) positions at s = 0 (positions), or unit directions from the centre (triangle, rays)
     centre: np.ndarray | None = None
     offsets: tuple = ()  #: rays: each robot's distance from the centre at s = 0 (touching)
+    margin: object = None  #: the sampled PositionMargin, when the entry asks for one
+    polygon: object = None  #: the object's outline (shapely, in its frame), kept with a sampled margin
+    #: ``(x, y, yaw)`` of the object's own frame (a polygon's reference point) at its start, yaw in radians
+    start: tuple = (0.0, 0.0, 0.0)
+
+    def margin_scene(self, error: float | None = None, sample: int | None = None):
+        """The scene of one sampled perturbation of the position margin, for an escape query.
+
+        Parameters
+        ----------
+        error : float, optional
+            ``e`` (default: the margin found).
+        sample : int, optional
+            Which draw (default: the worst, the first that failed just above the margin).
+
+        Returns
+        -------
+        scene : Scene
+            The formation at :func:`margin_separation` for ``e``, robot ``i`` moved by ``e * directions[sample, i]``.
+        """
+        from ..scene import Scene
+
+        if self.margin is None:
+            raise GeometryError("margin_scene: this cage sampled no position margin (give the entry a margin: key)")
+        e = self.margin.margin if error is None else float(error)
+        k = self.margin.worst if sample is None else int(sample)
+        if e is None or k is None:
+            raise GeometryError(f"margin_scene: no margin or worst sample to place (margin {e}, sample {k})")
+        separation = margin_separation(self, self.polygon, e)
+        effectors = self.perturbed_effectors(separation, e * self.margin.directions[k])
+        return Scene(
+            self.object,
+            effectors,
+            self.environment,
+            separation,
+            probe_axes=self.probe_axes(),
+            probe_kinds=self.probe_kinds(),
+        )
+
+    def perturbed_effectors(self, separation: float, displacements) -> tuple:
+        """The robots at ``separation``, robot ``i`` moved by ``displacements[i]`` ((n, 2) float) in the plane."""
+        moved = []
+        for body, shift in zip(self.effectors_at(separation), np.asarray(displacements, dtype=np.float64)):
+            pose = body.pose.copy()
+            pose[:2, 3] += shift
+            moved.append(Body(body.name, body.shape, pose, soft_layer=body.soft_layer))
+        return tuple(moved)
 
     def robot_positions(self, separation: float) -> list:
         """``(x, y)`` of every robot at separation ``s``."""
@@ -127,7 +192,7 @@ class RobotsCageType:
     """``type: robots`` (a :class:`~cageplan.cages.base.CageType` registry entry)."""
 
     name = "robots"
-    keys = ("robots", "formation")
+    keys = ("robots", "formation", "margin")
     required = ("robots", "formation")
 
     def parse(self, problems, path, raw) -> RobotsParams | None:
@@ -196,6 +261,11 @@ class RobotsCageType:
                     )
                     return None
             params.update(positions=tuple(tuple(p) for p in parsed))
+        if "margin" in raw:
+            margin = _parse_margin(problems, f"{path}.margin", raw["margin"])
+            if margin is None:
+                return None
+            params.update(margin_samples=margin[0], margin_seed=margin[1])
         if r_rigid is None:
             return None
         return RobotsParams(**params)
@@ -229,6 +299,11 @@ class RobotsCageType:
             formation=params.formation,
             anchors=anchors,
             centre=centre,
+            start=(
+                float(object_pose[0, 3]),
+                float(object_pose[1, 3]),
+                math.atan2(object_pose[1, 0], object_pose[0, 0]),
+            ),
         )
         if params.formation == "positions":
             _check_clear_at_start(family, params.path)
@@ -236,6 +311,17 @@ class RobotsCageType:
             family = replace(family, offsets=_touching_offsets(family, bounds))
         contact = _contact_separation(family, bounds)
         family = replace(family, contact_separation=contact, analytic=_conditions(obj, family, params))
+        outline = getattr(obj, "outline", None)
+        if params.margin_samples and outline is None:
+            raise build_error(
+                f"{params.path}.margin",
+                f"samples the planar oracle, which needs a polygon: object; object {obj.name!r} is not one",
+            )
+        if params.margin_samples:
+            result = sampled_position_margin(family, outline.polygon, params.margin_samples, params.margin_seed)
+            key = "position_margin_sampled" if "position_margin" in family.analytic else "position_margin"
+            sampled = {key: result.margin, "position_margin_samples": result.samples}
+            family = replace(family, analytic={**family.analytic, **sampled}, margin=result, polygon=outline.polygon)
         if soft > 0:
             from ..soft import soft_contact_max
 
@@ -372,3 +458,156 @@ def _t_shape_margin(shape, params: RobotsParams, d: dict) -> float:
         slack.append(shape.t2 - (max(d["lm"], d["nl"]) - 2.0 * params.r_soft))
         slack.append(shape.t1 - (d["mn"] - 2.0 * params.r_soft))
     return 0.5 * min(slack)
+
+
+def _parse_margin(problems, path: str, raw) -> tuple | None:
+    """``margin: {samples, seed}`` -> ``(samples, seed)`` or ``None`` (a problem was added)."""
+    spec = problems.mapping(path, raw if raw is not None else {}, MARGIN_KEYS)
+    if spec is None:
+        return None
+    samples, seed = spec.get("samples", MARGIN_SAMPLES), spec.get("seed", 1)
+    if not (isinstance(samples, int) and not isinstance(samples, bool) and 1 <= samples <= MARGIN_SAMPLES_MAX):
+        problems.add(f"{path}.samples", f"must be a whole number from 1 to {MARGIN_SAMPLES_MAX}, got {samples!r}")
+        return None
+    if not (isinstance(seed, int) and not isinstance(seed, bool) and seed >= 0):
+        problems.add(f"{path}.seed", f"must be a whole number >= 0, got {seed!r}")
+        return None
+    return samples, seed
+
+
+@dataclass(frozen=True)
+class PositionMargin:
+    """The sampled robustness of a planar robots cage (:func:`sampled_position_margin`).
+
+    Attributes
+    ----------
+    margin : float or None
+        The largest ``e`` found for which every sample keeps the cage (and the hold); ``None`` when a sample
+        fails already at ``MARGIN_TOLERANCE`` radii, ``MARGIN_LIMIT`` radii when nothing failed up to there.
+    samples : int
+        Perturbations sampled (the same unit perturbations at every ``e``).
+    directions : (samples, n, 2) float
+        The unit-disc perturbations: robot ``i`` of sample ``k`` moves by ``e * directions[k, i]``.
+    failing : float or None
+        The smallest ``e`` at which a sample failed (the bisection's other end).
+    worst : int or None
+        The first sample that failed there: the worst sampled perturbation.
+    verdict : str
+        What the oracle said of it there (``escapes``, ``loose`` or ``undecided``; empty when none failed).
+    """
+
+    margin: float | None
+    samples: int
+    directions: np.ndarray
+    failing: float | None = None
+    worst: int | None = None
+    verdict: str = ""
+
+
+def sampled_position_margin(family: RobotsFamily, polygon, samples: int, seed: int) -> PositionMargin:
+    """The paper's robustness claim, sampled where no closed form gives it: the largest per-robot error ``e`` kept.
+
+    The formation is placed at the smallest separation from ``contact_separation`` at which every rigid robot is
+    at least ``e`` clear of the object's start (backed off by the error it must tolerate, so that no error of
+    ``e`` puts a robot into the object), then each robot is moved by ``e`` times a point drawn uniformly from the
+    unit disc (``samples`` draws of all robots, seeded by ``seed``; the same draws at every ``e``). A draw is
+    judged by the exact planar oracle (:mod:`cageplan.planar.free_space`) at its yaw step of ``MARGIN_YAW_STEP``:
+    it keeps the cage and the hold when :func:`~cageplan.planar.free_space.soft_hold` proves HELD (with no soft
+    parts: when :func:`~cageplan.planar.free_space.planar_escape`'s lenient search proves CAGED); LOOSE, ESCAPES
+    and an undecided bracket count against it. The margin is bracketed by doubling steps from
+    ``MARGIN_FIRST_STEP`` rigid radii and bisected to ``MARGIN_TOLERANCE`` radii, as every contact search is
+    (:mod:`cageplan.bisection`); it assumes that a larger error does not help. Evidence from samples: an
+    unsampled perturbation within the margin may fail.
+
+    Parameters
+    ----------
+    family : RobotsFamily
+    polygon : shapely.geometry.Polygon
+        The object's outline in its frame.
+    samples, seed : int
+
+    Returns
+    -------
+    margin : PositionMargin
+    """
+    from ..planar.free_space import Disc, HoldVerdict, PlanarVerdict, planar_escape, soft_hold
+
+    start = family.start
+    rigid = family.robot.param("radius")
+    soft = rigid + family.soft_layer if family.soft_layer > 0 else None
+    rng = np.random.default_rng(seed)
+    count = len(family.anchors)
+    angles = rng.uniform(0.0, 2.0 * math.pi, size=(samples, count))
+    radii = np.sqrt(rng.random((samples, count)))  # uniform in the disc
+    directions = np.stack([radii * np.cos(angles), radii * np.sin(angles)], axis=-1)
+    record = {}
+
+    def verdict(e: float, k: int, separation: float) -> str:
+        """``held``, or why not."""
+        centres = [np.asarray(p) + e * directions[k, i] for i, p in enumerate(family.robot_positions(separation))]
+        discs = [Disc((float(c[0]), float(c[1])), rigid) for c in centres]
+        if soft is None:
+            result = planar_escape(polygon, start, discs, yaw_step=MARGIN_YAW_STEP).lenient.verdict
+            return "held" if result is PlanarVerdict.CAGED else result.value
+        softs = [Disc(d.center, soft) for d in discs]
+        try:
+            result = soft_hold(polygon, start, discs, softs, yaw_step=MARGIN_YAW_STEP).verdict
+        except CageplanError:  # within the oracle's rotation error of the start: it cannot judge
+            return "undecided"
+        return "held" if result is HoldVerdict.HELD else result.value
+
+    def keeps(e: float) -> bool:
+        separation = margin_separation(family, polygon, e)
+        for k in range(samples):
+            outcome = verdict(e, k, separation)
+            if outcome != "held":
+                record[e] = (k, outcome)
+                return False
+        return True
+
+    smallest = MARGIN_TOLERANCE * rigid  # at e = 0 the robots may touch the object, which the oracle cannot judge
+    if not keeps(smallest):
+        k, outcome = record[smallest]
+        return PositionMargin(None, samples, directions, smallest, k, outcome)
+    bracket = step_until_fails(keeps, smallest, MARGIN_FIRST_STEP * rigid, MARGIN_LIMIT * rigid, growth=2.0)
+    if bracket is None:
+        return PositionMargin(MARGIN_LIMIT * rigid, samples, directions)
+    found = bisect_transition(keeps, bracket.holds, bracket.fails, MARGIN_TOLERANCE * rigid)
+    worst, outcome = record[found.fails]
+    log.debug(
+        "position margin %.6g (%d samples), sample %d %s at %.6g", found.holds, samples, worst, outcome, found.fails
+    )
+    return PositionMargin(found.holds, samples, directions, found.fails, worst, outcome)
+
+
+def margin_separation(family: RobotsFamily, polygon, e: float) -> float:
+    """Where :func:`sampled_position_margin` places the formation for an error ``e``.
+
+    The smallest separation from ``contact_separation`` at which every rigid robot is at least ``e`` clear of
+    the object's start (bisected to 1e-9 rigid radii; the clearance grows with the separation).
+    """
+    placed = shapely_placed(polygon, family.start)
+    rigid = family.robot.param("radius")
+    base = family.contact_separation or 0.0
+
+    def short(separation: float) -> bool:
+        return min(placed.distance(_point(p)) for p in family.robot_positions(separation)) - rigid < e
+
+    if e <= 0.0 or not short(base):
+        return base
+    bracket = step_until_fails(short, base, e, 1e3 * rigid, growth=2.0)
+    return bisect_transition(short, bracket.holds, bracket.fails, 1e-9 * rigid).fails
+
+
+def shapely_placed(polygon, start):
+    """The outline at its start ``(x, y, yaw)`` in the plane."""
+    from shapely import affinity
+
+    turned = affinity.rotate(polygon, start[2], origin=(0.0, 0.0), use_radians=True)
+    return affinity.translate(turned, start[0], start[1])
+
+
+def _point(xy):
+    from shapely.geometry import Point
+
+    return Point(float(xy[0]), float(xy[1]))

@@ -2,8 +2,10 @@
 
 A :class:`Shape` is pure geometry in its own local frame. Primitives are
 centred at the origin with their axis along local z, as FCL defines them
-(a cone's apex is at ``+height/2``). Conversion to FCL lives in
-:mod:`cageplan.world`.
+(a cone's apex is at ``+height/2``). The composite primitives (ellipsoid,
+tube, cup, dumbbell, bulb), which FCL lacks, carry a mesh and a convex
+decomposition built by :mod:`cageplan.geometry.revolve`, centred on the
+middle of their bounds. Conversion to FCL lives in :mod:`cageplan.world`.
 """
 
 from __future__ import annotations
@@ -13,6 +15,8 @@ import logging
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from ..errors import GeometryError
 
 log = logging.getLogger(__name__)
 
@@ -24,6 +28,23 @@ PRIMITIVE_PARAMS: dict[str, dict[str, int]] = {
     "capsule": {"radius": 1, "height": 1},
     "cone": {"radius": 1, "height": 1},
     "torus": {"major_radius": 1, "minor_radius": 1},
+    "ellipsoid": {"radii": 3},
+    "tube": {"outer_radius": 1, "inner_radius": 1, "height": 1},
+    "cup": {"outer_radius": 1, "inner_radius": 1, "height": 1, "bottom": 1},
+    "dumbbell": {"sphere_radius": 1, "bar_radius": 1, "bar_length": 1},
+    "bulb": {"radius": 1, "neck_radius": 1, "neck_length": 1},
+}
+
+#: Primitives FCL lacks that carry a mesh and a convex decomposition (:mod:`cageplan.geometry.revolve`).
+COMPOSITE_KINDS = ("ellipsoid", "tube", "cup", "dumbbell", "bulb")
+
+#: Consistency of a primitive's parameters: ``(name, bound)`` pairs, each asking ``params[name] < params[bound]``.
+PRIMITIVE_BOUNDS: dict[str, tuple] = {
+    "torus": (("minor_radius", "major_radius"),),
+    "tube": (("inner_radius", "outer_radius"),),
+    "cup": (("inner_radius", "outer_radius"), ("bottom", "height")),
+    "dumbbell": (("bar_radius", "sphere_radius"),),
+    "bulb": (("neck_radius", "radius"),),
 }
 
 #: Hull size above which a mesh's oriented box is computed from a subset of its hull vertices.
@@ -62,9 +83,9 @@ class Shape:
     params : tuple of (str, value) pairs
         Primitive parameters (empty for meshes).
     mesh : trimesh.Trimesh or None
-        The triangle mesh (for meshes, convex sets and tori).
+        The triangle mesh (for meshes, convex sets, tori and the :data:`COMPOSITE_KINDS`).
     pieces : tuple of ConvexPiece
-        Convex pieces when ``kind == "convex"``.
+        Convex pieces when ``kind == "convex"``, and the convex decomposition of a composite primitive.
     source : str
         Where the shape came from, for messages.
     """
@@ -86,8 +107,23 @@ class Shape:
             value = params[name]
             value = tuple(float(v) for v in value) if count > 1 else float(value)
             values.append((name, value))
-        mesh = _torus_mesh(**dict(values)) if kind == "torus" else None
-        return cls(kind=kind, params=tuple(values), mesh=mesh, source=kind)
+        given = dict(values)
+        for name, bound in unmet_bounds(kind, given):
+            raise GeometryError(f"{kind}: {name} must be < {bound} ({given[bound]:g}), got {given[name]:g}")
+        mesh, pieces = None, ()
+        if kind == "torus":
+            mesh = _torus_mesh(**given)
+        elif kind in COMPOSITE_KINDS:
+            import trimesh
+
+            from .revolve import composite
+
+            if min(np.ravel(list(given.values()))) <= 0.0:
+                raise GeometryError(f"{kind}: every parameter must be > 0, got {given}")
+            (vertices, faces), parts = composite(kind, given)
+            mesh = trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
+            pieces = tuple(ConvexPiece(v, f) for v, f in parts)
+        return cls(kind=kind, params=tuple(values), mesh=mesh, pieces=pieces, source=kind)
 
     @classmethod
     def from_mesh(cls, mesh, source: str = "mesh") -> "Shape":
@@ -160,6 +196,14 @@ class Shape:
             return float(np.hypot(p["radius"], 0.5 * p["height"]))
         if self.kind == "capsule":
             return p["radius"] + 0.5 * p["height"]
+        if self.kind == "ellipsoid":
+            return max(p["radii"])
+        if self.kind in ("tube", "cup"):
+            return float(np.hypot(p["outer_radius"], 0.5 * p["height"]))
+        if self.kind == "dumbbell":
+            return 2.0 * p["sphere_radius"] + 0.5 * p["bar_length"]
+        if self.kind == "bulb":  # the neck's rim, as far from the centre of the bounds as the sphere's pole
+            return float(np.hypot(p["neck_radius"], p["radius"] + 0.5 * p["neck_length"]))
         return p["major_radius"] + p["minor_radius"]  # torus
 
     def thinnest_feature(self) -> float:
@@ -184,6 +228,16 @@ class Shape:
             return 2 * p["radius"]
         if self.kind == "torus":
             return 2 * p["minor_radius"]
+        if self.kind == "ellipsoid":
+            return 2 * min(p["radii"])
+        if self.kind == "tube":
+            return min(p["outer_radius"] - p["inner_radius"], p["height"])
+        if self.kind == "cup":
+            return min(p["outer_radius"] - p["inner_radius"], p["bottom"])
+        if self.kind == "dumbbell":
+            return 2 * p["bar_radius"]
+        if self.kind == "bulb":
+            return 2 * p["neck_radius"]
         return self._mesh_thinnest
 
     @functools.cached_property
@@ -232,7 +286,10 @@ class Shape:
 
         Primitives: the result *contains* the exact offset set. It is exact
         for spheres, capsules, boxes, cylinders and tori, and a scaled copy
-        for cones.
+        for cones. The composite primitives stay of their kind (tubes erode
+        exactly; cups, dumbbells and bulbs keep the sharp edge where two
+        parts meet, which the exact erosion rounds): see
+        :func:`_composite_offset`.
 
         Meshes (and the mesh of a convex decomposition): every vertex moves
         inside the cone of its incident faces (:func:`~cageplan.geometry.erosion.cone_offset`).
@@ -265,9 +322,64 @@ class Shape:
             return Shape.primitive("cone", radius=r * scale, height=h * scale)
         if self.kind == "torus":
             return Shape.primitive("torus", major_radius=p["major_radius"], minor_radius=p["minor_radius"] + d)
+        if self.kind in COMPOSITE_KINDS:
+            return _composite_offset(self.kind, p, d)
         mesh = _cone_offset_mesh(self.mesh, d, self.source)
         pieces = tuple(ConvexPiece(_offset_convex(piece.vertices, d), piece.faces) for piece in self.pieces)
         return Shape(kind=self.kind, mesh=mesh, pieces=pieces, source=f"{self.source} ({d:+g})")
+
+
+def unmet_bounds(kind: str, params: dict) -> list:
+    """The ``(name, bound)`` pairs of :data:`PRIMITIVE_BOUNDS` that ``params`` break (``name >= bound``)."""
+    return [(name, bound) for name, bound in PRIMITIVE_BOUNDS.get(kind, ()) if params[name] >= params[bound]]
+
+
+def _composite_offset(kind: str, p: dict, d: float) -> Shape:
+    """A composite primitive grown (``d > 0``) or eroded (``d < 0``) by ``|d|``: the same kind, new parameters.
+
+    - tube: outer radius ``+ d``, inner ``- d``, height ``+ 2d``. Eroding is
+      exact (the distance to a solid of revolution is the distance in its
+      meridian plane, and a rectangle erodes to a rectangle); growing gives a
+      superset of the exact offset (whose edges are rounded). An inner radius
+      that would reach 0 leaves a cylinder.
+    - cup: the same, and the bottom ``+ 2d`` (its underside and the cavity's
+      floor both move by ``d``). Growing: a superset; eroding: exact except at the
+      edge where the floor meets the inner wall, which the exact erosion
+      rounds (radius ``|d|``) and this keeps sharp, omitting a ring of
+      cross-section ``(1 - π/4) d²``.
+    - dumbbell and bulb: every radius ``+ d``, the spheres' centres (and the
+      neck's far end, ``+ d``) where they follow. A union's offset is the
+      union of its parts' offsets: growing gives a superset (the bar's ends
+      are inside the spheres); eroding omits the fillet that the exact
+      erosion puts where the bar or neck meets a sphere.
+    - ellipsoid: semi-axes ``a_i - |d|`` eroding, which contains the exact
+      erosion (its support function ``||(a_i u_i)|| - |d|`` is at most
+      ``||((a_i - |d|) u_i)||`` by the triangle inequality); growing,
+      ``a_i + d a_max / a_min``, which contains the exact offset.
+    """
+    if kind == "ellipsoid":
+        radii = np.asarray(p["radii"], dtype=np.float64)
+        grow = d if d < 0 else d * radii.max() / radii.min()
+        return Shape.primitive("ellipsoid", radii=radii + grow)
+    if kind in ("tube", "cup"):
+        outer, inner, height = p["outer_radius"] + d, p["inner_radius"] - d, p["height"] + 2 * d
+        if inner <= 0.0:  # grown past the axis: the cavity is gone
+            return Shape.primitive("cylinder", radius=outer, height=height)
+        extra = {"bottom": p["bottom"] + 2 * d} if kind == "cup" else {}
+        return Shape.primitive(kind, outer_radius=outer, inner_radius=inner, height=height, **extra)
+    if kind == "dumbbell":
+        centres = 2.0 * p["sphere_radius"] + p["bar_length"]
+        if p["bar_length"] - 2 * d <= 0.0:  # grown until the spheres meet: the capsule around them contains it
+            return Shape.primitive("capsule", radius=p["sphere_radius"] + d, height=centres)
+        return Shape.primitive(
+            "dumbbell",
+            sphere_radius=p["sphere_radius"] + d,
+            bar_radius=p["bar_radius"] + d,
+            bar_length=p["bar_length"] - 2 * d,
+        )
+    return Shape.primitive(
+        "bulb", radius=p["radius"] + d, neck_radius=p["neck_radius"] + d, neck_length=p["neck_length"]
+    )
 
 
 def _cone_offset_mesh(mesh, distance: float, source: str):

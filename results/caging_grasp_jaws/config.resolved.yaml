@@ -41,6 +41,31 @@ raw:
         type: torus
         major_radius: 0.02
         minor_radius: 0.007
+    tube:
+      primitive:
+        type: tube
+        outer_radius: 0.02
+        inner_radius: 0.014
+        height: 0.03
+    cup:
+      primitive:
+        type: cup
+        outer_radius: 0.02
+        inner_radius: 0.016
+        height: 0.03
+        bottom: 0.004
+    dumbbell:
+      primitive:
+        type: dumbbell
+        sphere_radius: 0.012
+        bar_radius: 0.005
+        bar_length: 0.016
+    bulb:
+      primitive:
+        type: bulb
+        radius: 0.016
+        neck_radius: 0.006
+        neck_length: 0.014
   cages:
   - name: ball-four-jaw
     type: jaws
@@ -63,6 +88,63 @@ raw:
     type: jaws
     object: ring
     jaws: *id003
+    separation:
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+  - name: tube-four-jaw
+    type: jaws
+    object: tube
+    jaws: *id001
+    separation:
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+  - name: cup-four-jaw
+    type: jaws
+    object: cup
+    jaws: *id001
+    separation:
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+  - name: dumbbell-four-jaw
+    type: jaws
+    object: dumbbell
+    object_pose:
+      rpy:
+      - 0
+      - 90
+      - 0
+    jaws:
+      count: 4
+      link_radius: 0.003
+      soft_radius: 0.006
+      finger_length: 0.03
+      opening_ratio: 0.25
+      clearance: 0.004
+    separation:
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+  - name: bulb-four-jaw
+    type: jaws
+    object: bulb
+    object_pose:
+      rpy:
+      - 0
+      - 90
+      - 0
+    jaws:
+      count: 4
+      link_radius: 0.003
+      soft_radius: 0.006
+      finger_length: 0.02
+      opening_ratio: 0.7
     separation:
       above_contact:
       - 0.0
@@ -178,3 +260,147 @@ cages:
     margin: null
     clearance_floor: null
   config_hash: 87b36d0496162294
+- name: tube-four-jaw
+  type: jaws
+  object: tube
+  search: sweep
+  separations:
+  - 0.045999979034
+  - 0.047999979034
+  - 0.049999979034
+  - 0.051999979034
+  - 0.053999979034
+  - 0.055999979034
+  - 0.057999979034
+  - 0.059999979034
+  - 0.061999979034
+  - 0.063999979034
+  - 0.065999979034
+  - 0.067999979034
+  - 0.069999979034
+  tolerance: 0.000375
+  contact_separation: 0.045999979033620034
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 5f8bb40360d6080d
+- name: cup-four-jaw
+  type: jaws
+  object: cup
+  search: sweep
+  separations:
+  - 0.045999767318
+  - 0.047999767318
+  - 0.049999767318
+  - 0.051999767318
+  - 0.053999767318
+  - 0.055999767318
+  - 0.057999767318
+  - 0.059999767318
+  - 0.061999767318
+  - 0.063999767318
+  - 0.065999767318
+  - 0.067999767318
+  - 0.069999767318
+  tolerance: 0.000375
+  contact_separation: 0.0459997673179218
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 5e86748b7a69fb22
+- name: dumbbell-four-jaw
+  type: jaws
+  object: dumbbell
+  search: sweep
+  separations:
+  - 0.069999893837
+  - 0.071999893837
+  - 0.073999893837
+  - 0.075999893837
+  - 0.077999893837
+  - 0.079999893837
+  - 0.081999893837
+  - 0.083999893837
+  - 0.085999893837
+  - 0.087999893837
+  - 0.089999893837
+  - 0.091999893837
+  - 0.093999893837
+  tolerance: 0.000375
+  contact_separation: 0.06999989383697011
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 59a5fb85ce4908d0
+- name: bulb-four-jaw
+  type: jaws
+  object: bulb
+  search: sweep
+  separations:
+  - 0.052000004644
+  - 0.054000004644
+  - 0.056000004644
+  - 0.058000004644
+  - 0.060000004644
+  - 0.062000004644
+  - 0.064000004644
+  - 0.066000004644
+  - 0.068000004644
+  - 0.070000004644
+  - 0.072000004644
+  - 0.074000004644
+  - 0.076000004644
+  tolerance: 0.000375
+  contact_separation: 0.05200000464408972
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 60804870b1e7e5f6
