@@ -17,7 +17,7 @@ raw:
       - 0.01
       link_width: 0.006
       link_thickness: 0.004
-      soft_radius: 0.004
+      soft_radius: 0.006
       centre:
       - 0
       - 0
@@ -30,7 +30,7 @@ raw:
       - 0.01
       link_width: 0.006
       link_thickness: 0.004
-      soft_radius: 0.004
+      soft_radius: 0.006
       centre:
       - 0
       - 0
@@ -47,7 +47,7 @@ raw:
     can:
       primitive:
         type: cylinder
-        radius: 0.012
+        radius: 0.015
         height: 0.02
   cages:
   - name: ring-two-finger
@@ -60,9 +60,9 @@ raw:
       - 0
     hand: *id001
     separation:
-      start: 0.008
-      stop: 0.04
-      step: 0.008
+      start: 0.006
+      stop: 0.024
+      step: 0.002
   - name: ring-three-finger
     type: hand
     object: ring
@@ -73,45 +73,62 @@ raw:
       - 0
     hand: *id002
     separation:
-      start: 0.008
-      stop: 0.032
-      step: 0.008
+      start: 0.006
+      stop: 0.028
+      step: 0.002
   - name: ball-two-finger
     type: hand
     object: ball
     hand: *id001
     separation:
-      start: 0.02
-      stop: 0.04
-      step: 0.01
+      above_contact:
+      - 0.0
+      - 0.016
+      step: 0.002
   - name: ball-three-finger
     type: hand
     object: ball
     hand: *id002
     separation:
-      start: 0.018
-      stop: 0.034
-      step: 0.008
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+  - name: can-two-finger
+    type: hand
+    object: can
+    hand: *id001
+    separation:
+      above_contact:
+      - 0.0
+      - 0.016
+      step: 0.002
   - name: can-three-finger
     type: hand
     object: can
     hand: *id002
     separation:
-      start: 0.01
-      stop: 0.034
-      step: 0.008
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
 cages:
 - name: ring-two-finger
   type: hand
   object: ring
   search: sweep
   separations:
+  - 0.006
   - 0.008
+  - 0.01
+  - 0.012
+  - 0.014
   - 0.016
+  - 0.018
+  - 0.02
+  - 0.022
   - 0.024
-  - 0.032
-  - 0.04
-  tolerance: 0.0005
+  tolerance: 0.00028125000000000003
   contact_separation: null
   planner:
     names:
@@ -128,17 +145,25 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0031563a7c7a8f3c
+  config_hash: cc67d40ca37b9e5d
 - name: ring-three-finger
   type: hand
   object: ring
   search: sweep
   separations:
+  - 0.006
   - 0.008
+  - 0.01
+  - 0.012
+  - 0.014
   - 0.016
+  - 0.018
+  - 0.02
+  - 0.022
   - 0.024
-  - 0.032
-  tolerance: 0.000375
+  - 0.026
+  - 0.028
+  tolerance: 0.00034375
   contact_separation: null
   planner:
     names:
@@ -155,17 +180,23 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8f615a3b1e61d53a
+  config_hash: a71059238a0dae46
 - name: ball-two-finger
   type: hand
   object: ball
   search: sweep
   separations:
-  - 0.02
-  - 0.03
-  - 0.04
-  tolerance: 0.0003125
-  contact_separation: null
+  - 0.011761992455
+  - 0.013761992455
+  - 0.015761992455
+  - 0.017761992455
+  - 0.019761992455
+  - 0.021761992455
+  - 0.023761992455
+  - 0.025761992455
+  - 0.027761992455
+  tolerance: 0.00025
+  contact_separation: 0.011761992454528785
   planner:
     names:
     - RRT
@@ -181,17 +212,27 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8a2dbc38f4714392
+  config_hash: 83f76b6becb4c847
 - name: ball-three-finger
   type: hand
   object: ball
   search: sweep
   separations:
-  - 0.018
-  - 0.026
-  - 0.034
-  tolerance: 0.00025000000000000006
-  contact_separation: null
+  - 0.010186185028
+  - 0.012186185028
+  - 0.014186185028
+  - 0.016186185028
+  - 0.018186185028
+  - 0.020186185028
+  - 0.022186185028
+  - 0.024186185028
+  - 0.026186185028
+  - 0.028186185028
+  - 0.030186185028
+  - 0.032186185028
+  - 0.034186185028
+  tolerance: 0.000375
+  contact_separation: 0.010186185028025475
   planner:
     names:
     - RRT
@@ -207,18 +248,59 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a3cda546a79c66c2
+  config_hash: 1e9eb8b966dbac8a
+- name: can-two-finger
+  type: hand
+  object: can
+  search: sweep
+  separations:
+  - 0.005541022778
+  - 0.007541022778
+  - 0.009541022778
+  - 0.011541022778
+  - 0.013541022778
+  - 0.015541022778
+  - 0.017541022778
+  - 0.019541022778
+  - 0.021541022778
+  tolerance: 0.00025
+  contact_separation: 0.005541022777557346
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 14148435e39bf9a4
 - name: can-three-finger
   type: hand
   object: can
   search: sweep
   separations:
-  - 0.01
-  - 0.018
-  - 0.026
-  - 0.034
+  - 0.004798667099
+  - 0.006798667099
+  - 0.008798667099
+  - 0.010798667099
+  - 0.012798667099
+  - 0.014798667099
+  - 0.016798667099
+  - 0.018798667099
+  - 0.020798667099
+  - 0.022798667099
+  - 0.024798667099
+  - 0.026798667099
+  - 0.028798667099
   tolerance: 0.000375
-  contact_separation: null
+  contact_separation: 0.004798667098948325
   planner:
     names:
     - RRT
@@ -234,4 +316,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 32c30e93da67389b
+  config_hash: d229b549a20f4aa8
