@@ -84,6 +84,7 @@ def test_verify_writes_every_output(write_config, tmp_path, capsys):
         "states_checked",
     ]
     assert [q["verdict"] for q in queries] == ["no_escape_found"] * 2 + ["escaped"] * 2
+    assert "slab" not in queries[0] and "slab_z" in queries[0]  # a nested record spreads into its own columns
     assert {q["planner"] for q in queries} == {"RRT", "RRTConnect"}
     document = json.loads((out / "summary.json").read_text())
     assert document["cages"][0]["verdicts"] == {"0.012": "no_escape_found", "0.022": "escaped"}

@@ -43,13 +43,17 @@ def write_csv(path: Path, rows: list[dict], leading=()) -> None:
             writer.writerow([_cell(row.get(column)) for column in columns])
 
 
+#: Row fields that hold a record or nothing; spread into ``<field>_<key>`` columns, never a column of their own.
+NESTED_RECORDS = ("slab",)
+
+
 def _flat(row: dict) -> dict:
     """A row with nested records spread into columns (``slab`` -> ``slab_z``, ``slab_roll_deg``, ...)."""
     flat = {}
     for key, value in row.items():
         if isinstance(value, dict):
             flat.update({f"{key}_{inner}": item for inner, item in value.items()})
-        else:
+        elif key not in NESTED_RECORDS:
             flat[key] = value
     return flat
 
