@@ -137,7 +137,10 @@ def _parser() -> argparse.ArgumentParser:
             command.add_argument(
                 "--offsets", type=_positive_int, default=20, help="gripper offsets of the placement grid (paper: 20)"
             )
+        if name == "place":
+            _add_place_from_image(command)
         command.add_argument("-v", "--verbose", action="count", default=0)
+    _add_scissors(sub)
     from .view import add_cli as add_view_commands
 
     add_view_commands(sub)
@@ -185,6 +188,10 @@ def main(argv=None) -> int:
             from .view import run_cli as run_view
 
             return run_view(args, sys.stdout)
+        if args.command == "fourpin" and getattr(args, "image", None) is not None:
+            return place_from_image(args)
+        if args.command == "scissors":
+            return locate_scissors(args)
         if args.command == "fourpin":
             from .report.four_pin import run_fourpin
 
@@ -376,17 +383,64 @@ def list_holes(args) -> int:
     return EXIT_OK
 
 
+def _add_place_from_image(command) -> None:
+    """``fourpin place --image IMG --camera CAMERA.yaml [--verify]``: the placement from one top-view picture."""
+    command.add_argument(
+        "--image", type=Path, default=None, help="top-view picture of the workpiece on the table (PNG, JPEG, ...)"
+    )
+    command.add_argument("--camera", type=Path, default=None, help="camera YAML of the picture (examples/cameras/)")
+    command.add_argument("--verify", action="store_true", help="run the 3D four-pin cage check on the detected pose")
+    command.add_argument(
+        "--checks", type=_positive_int, default=20_000, help="validity-check budget of the --verify query"
+    )
+    command.add_argument("--seed", type=int, default=1, help="planner seed of the --verify query")
+
+
+def _add_scissors(sub) -> None:
+    """``scissors locate IMG --camera CAMERA.yaml [--right IMG2]``: handles, orientation and distance."""
+    scissors = sub.add_parser("scissors", help="scissors from a palm camera: handle pair, orientation, stereo distance")
+    scissors_sub = scissors.add_subparsers(dest="scissors_command", metavar="ANALYSIS", required=True)
+    locate = scissors_sub.add_parser("locate", help="handle pair, orientation by majority vote, world handle positions")
+    locate.add_argument("image", type=Path, help="picture from the palm camera (the left one of a stereo pair)")
+    locate.add_argument("--camera", type=Path, required=True, help="camera YAML (palm pose; baseline for --right)")
+    locate.add_argument("--right", type=Path, default=None, help="right picture of a rectified pair: stereo distance")
+    locate.add_argument(
+        "--stereo", choices=["handles", "sift"], default="handles", help="disparities of the handle centres or SIFT"
+    )
+    locate.add_argument("--thickness", type=_finite_float, default=0.006, help="handle thickness (m)")
+    locate.add_argument("--finger-radius", type=_finite_float, default=0.004, help="radius of the finger (m)")
+    locate.add_argument("--out", type=Path, default=None, help="output folder (default results/scissors/<image stem>/)")
+    locate.add_argument("-v", "--verbose", action="count", default=0)
+
+
+def place_from_image(args) -> int:
+    from .vision.commands import run_place_from_image
+
+    return run_place_from_image(args, sys.stdout)
+
+
+def locate_scissors(args) -> int:
+    from .vision.commands import run_scissors_locate
+
+    return run_scissors_locate(args, sys.stdout)
+
+
 def _summary_text(summaries, out_dir: Path, reused: int, lengths) -> str:
     cell = lengths.number
     soft = any(s.soft_contact_max is not None for s in summaries)  # caging-based grasps: show how far they hold
+    proofs = any(s.proofs for s in summaries)  # proofs ran: show how far they reach
     lines = [
         f"lengths in {lengths.display}",
-        f"{'cage':<28} {'object':<14} {'caged_max':>10} {'escape_min':>10} {'queries':>7}"
+        f"{'cage':<28} {'object':<14}"
+        + (f" {'proven':>10}" if proofs else "")
+        + f" {'caged_max':>10} {'escape_min':>10} {'queries':>7}"
         + (f" {'grasp_max':>10}" if soft else ""),
     ]
     for s in summaries:
         lines.append(
-            f"{s.cage:<28} {s.object:<14} {cell(s.caged_max):>10} {cell(s.escape_min):>10} {s.queries:>7}"
+            f"{s.cage:<28} {s.object:<14}"
+            + (f" {cell(s.proven_caged_max):>10}" if proofs else "")
+            + f" {cell(s.caged_max):>10} {cell(s.escape_min):>10} {s.queries:>7}"
             + (f" {cell(s.grasp_max):>10}" if soft else "")
         )
     note = f" ({reused} resumed)" if reused else ""

@@ -88,6 +88,38 @@ class PlannerSettings:
 
 
 @dataclass(frozen=True)
+class ProofConfig:
+    """``proof:`` of a config or a cage: prove cages by a sound over-approximation (:mod:`cageplan.proof`).
+
+    Attributes
+    ----------
+    enabled : bool or str
+        ``true``, ``false`` or ``"auto"``: prove where it pays (:meth:`runs_for`).
+    min_cell : float or None
+        Finest slack of a cell that is still split, in config units (``None``: relative to the object).
+    budget_s : float
+        Seconds per separation.
+    max_cells : int
+        Cells per separation (memory: about 100 bytes each).
+    """
+
+    enabled: object = "auto"
+    min_cell: float | None = None
+    budget_s: float = 30.0
+    max_cells: int = 2_000_000
+
+    def runs_for(self, cage) -> bool:
+        """Whether a cage's separations are proven before they are planned.
+
+        ``auto`` proves cages whose object is a sphere: it needs no rotation cells, and a proof there took
+        seconds, less than the planner trials it spares (docs/architecture.md §5, "Proofs").
+        """
+        if self.enabled != "auto":
+            return bool(self.enabled)
+        return cage.object_spec.shape.kind == "sphere"
+
+
+@dataclass(frozen=True)
 class ToleranceSettings:
     """Absolute tolerances in config units; ``None`` means relative to the object size."""
 
@@ -146,6 +178,7 @@ class CageSpec:
         ``"sweep"`` or ``"bisect"``.
     planner : PlannerSettings
     tolerances : ToleranceSettings
+    proof : ProofConfig
     config_hash : str
         Hash of everything that determines this cage's answers.
     source : str
@@ -168,6 +201,7 @@ class CageSpec:
     source: str = "config"
     contact_key: str = "tolerances.contact"  #: where the contact tolerance was set, for its error
     space: str = "se3"  #: ``se3``, or ``planar``: the object moves in x, y and yaw only (planned in SE(2))
+    proof: ProofConfig = ProofConfig()
 
     @functools.cached_property
     def family(self):
@@ -326,6 +360,30 @@ def parse_planner(problems: Problems, path: str, raw, base: PlannerSettings) -> 
     )
 
 
+def parse_proof(problems: Problems, path: str, raw, base: ProofConfig) -> ProofConfig:
+    if raw is None:
+        return base
+    raw = problems.mapping(path, raw, ("enabled", "min_cell", "budget_s", "max_cells"))
+    if raw is None:
+        return base
+    values = dict(base.__dict__)
+    if "enabled" in raw:
+        if isinstance(raw["enabled"], bool) or raw["enabled"] == "auto":
+            values["enabled"] = raw["enabled"]
+        else:
+            problems.add(_join(path, "enabled"), f"must be true, false or auto, got {_fmt(raw['enabled'])}")
+    if raw.get("min_cell") is not None:
+        values["min_cell"] = problems.number(_join(path, "min_cell"), raw["min_cell"], positive=True)
+    if "budget_s" in raw:
+        values["budget_s"] = problems.number(_join(path, "budget_s"), raw["budget_s"], positive=True) or base.budget_s
+    if "max_cells" in raw:
+        values["max_cells"] = (
+            problems.integer(_join(path, "max_cells"), raw["max_cells"], minimum=1000, maximum=100_000_000)
+            or base.max_cells
+        )
+    return ProofConfig(**values)
+
+
 def parse_tolerances(problems: Problems, path: str, raw, base: ToleranceSettings) -> ToleranceSettings:
     if raw is None:
         return base
@@ -416,7 +474,7 @@ def parse_separation(problems: Problems, path: str, raw, search: str, tolerance_
 # Top level
 # --------------------------------------------------------------------------
 #: ``definitions`` is free-form and ignored: a place for YAML anchors (&name) to reuse.
-TOP_KEYS = ("units", "display_units", "planner", "tolerances", "definitions", "objects", "cages")
+TOP_KEYS = ("units", "display_units", "planner", "tolerances", "proof", "definitions", "objects", "cages")
 COMMON_CAGE_KEYS = (
     "name",
     "type",
@@ -428,6 +486,7 @@ COMMON_CAGE_KEYS = (
     "tolerance",
     "planner",
     "tolerances",
+    "proof",
     "space",
 )
 SPACES = ("se3", "planar")
@@ -474,6 +533,7 @@ def load_config(source, base_dir=None) -> Config:
     display_units = problems.choice("display_units", raw.get("display_units", "mm"), UNITS) or "mm"
     planner = parse_planner(problems, "planner", raw.get("planner"), PlannerSettings())
     tolerances = parse_tolerances(problems, "tolerances", raw.get("tolerances"), ToleranceSettings())
+    proof = parse_proof(problems, "proof", raw.get("proof"), ProofConfig())
 
     objects: dict[str, ObjectSpec] = {}
     raw_objects = raw.get("objects", {})
@@ -493,7 +553,16 @@ def load_config(source, base_dir=None) -> Config:
     names_seen = set()
     for index, raw_cage in enumerate(raw_cages):
         cage = parse_cage(
-            problems, f"cages[{index}]", raw_cage, index, objects, raw_objects, planner, tolerances, source=str(path)
+            problems,
+            f"cages[{index}]",
+            raw_cage,
+            index,
+            objects,
+            raw_objects,
+            planner,
+            tolerances,
+            proof,
+            source=str(path),
         )
         if cage is not None:
             if cage.name in names_seen:
@@ -514,7 +583,7 @@ def load_config(source, base_dir=None) -> Config:
 
 
 def parse_cage(
-    problems, path, raw, index, objects, raw_objects, planner, tolerances, source: str = "config"
+    problems, path, raw, index, objects, raw_objects, planner, tolerances, proof, source: str = "config"
 ) -> CageSpec | None:
     cage_types = _cage_types()
     if not isinstance(raw, dict):
@@ -557,6 +626,7 @@ def parse_cage(
         )
     cage_planner = parse_planner(problems, _join(path, "planner"), raw.get("planner"), planner)
     cage_tolerances = parse_tolerances(problems, _join(path, "tolerances"), raw.get("tolerances"), tolerances)
+    cage_proof = parse_proof(problems, _join(path, "proof"), raw.get("proof"), proof)
     object_pose = parse_pose(problems, _join(path, "object_pose"), raw.get("object_pose"))
     environment = []
     raw_env = raw.get("environment", [])
@@ -580,6 +650,7 @@ def parse_cage(
                 "object": raw_objects.get(object_name),
                 "planner": cage_planner.__dict__,
                 "tolerances": cage_tolerances.__dict__,
+                "proof": cage_proof.__dict__,
                 # the bytes of every file behind the cage: meshes, effector files, images
                 "files": sorted({**(obj.files if obj is not None else {}), **cage_files}.items()),
             },
@@ -605,4 +676,5 @@ def parse_cage(
         source=source,
         contact_key=_join(path, "tolerances.contact") if own_contact else "tolerances.contact",
         space=space,
+        proof=cage_proof,
     )

@@ -52,30 +52,128 @@ class QueryJob:
         return row_key(self.cage, self.separation, self.trial, self.seed, self.config_hash)
 
 
-def jobs_for(cage, separation: float) -> list[QueryJob]:
-    """The ``trials`` seeded queries of one cage at one separation."""
+@dataclass(frozen=True)
+class ProofJob:
+    """A proof of one separation (:mod:`cageplan.proof`), run before its trials; picklable.
+
+    Its key is the trial-0 row's: a proven separation's one row is that row, and otherwise the trial-0 query
+    row carries the proof's fields, so ``--resume`` never proves a separation twice.
+
+    Attributes
+    ----------
+    cage, object : str
+    separation : float
+    seed : int
+        The trial-0 seed.
+    config_hash : str
+    scene : Scene
+    settings : ProofSettings
+    query : QuerySettings
+        The trial-0 query's settings (tolerances; and a soft hold if the cage has soft parts).
+    row_fields : tuple
+    """
+
+    cage: str
+    object: str
+    separation: float
+    seed: int
+    config_hash: str
+    scene: object
+    settings: object
+    query: QuerySettings
+    row_fields: tuple = ()
+
+    @property
+    def key(self) -> tuple:
+        return row_key(self.cage, self.separation, 0, self.seed, self.config_hash)
+
+
+@dataclass(frozen=True)
+class ProofRecord:
+    """What a :class:`ProofJob` found.
+
+    Attributes
+    ----------
+    job_key : tuple
+        The trial-0 key.
+    outcome : str
+        A :class:`~cageplan.proof.ProofOutcome` value.
+    fields : tuple of (str, value)
+        The :class:`~cageplan.rows.QueryRow` proof fields (``proof``, ``proof_slack``, ``proof_cells``,
+        ``proof_time_s``), for the trial-0 row of a separation that was not proven.
+    row : QueryRow or None
+        The separation's one row when it was proven (verdict ``proven``), else ``None``.
+    """
+
+    job_key: tuple
+    outcome: str
+    fields: tuple
+    row: QueryRow | None = None
+
+    @property
+    def proven(self) -> bool:
+        return self.row is not None
+
+
+def proof_job_for(cage, separation: float) -> ProofJob:
+    """The proof of one cage at one separation (``cage.proof.runs_for(cage)`` should hold)."""
+    from .proof import ProofSettings
+
+    settings = ProofSettings(
+        min_cell=cage.proof.min_cell,
+        budget_s=cage.proof.budget_s,
+        max_cells=cage.proof.max_cells,
+        contact=cage.tolerances.contact,
+    )
+    first = _query_settings(cage, 0)
+    extra = tuple(cage.family.row_fields(separation).items())
+    scene = cage.family.scene(separation)
+    return ProofJob(
+        cage.name, cage.object, float(separation), first.seed, cage.config_hash, scene, settings, first, extra
+    )
+
+
+def _query_settings(cage, trial: int) -> QuerySettings:
+    return QuerySettings(
+        planner=cage.planner.names[trial % len(cage.planner.names)],
+        time_limit=cage.planner.time_limit,
+        max_checks=cage.planner.checks,
+        seed=cage.planner.seed + trial,
+        resolution=cage.planner.resolution,
+        contact=cage.tolerances.contact,
+        margin=cage.tolerances.margin,
+        clearance_floor=cage.tolerances.clearance_floor,
+        # probes use no randomness: later trials would repeat the first one's
+        probes=cage.planner.probes and trial == 0,
+        space=Space(cage.space),
+    )
+
+
+def jobs_for(cage, separation: float, proof_fields: tuple = ()) -> list[QueryJob]:
+    """The ``trials`` seeded queries of one cage at one separation.
+
+    ``proof_fields`` are the fields of a proof that ran here and did not prove the cage; the trial-0 row carries
+    them.
+    """
     scene = cage.family.scene(separation)
     extra = tuple(cage.family.row_fields(separation).items())
     jobs = []
     for trial in range(cage.planner.trials):
-        seed = cage.planner.seed + trial
-        settings = QuerySettings(
-            planner=cage.planner.names[trial % len(cage.planner.names)],
-            time_limit=cage.planner.time_limit,
-            max_checks=cage.planner.checks,
-            seed=seed,
-            resolution=cage.planner.resolution,
-            contact=cage.tolerances.contact,
-            margin=cage.tolerances.margin,
-            clearance_floor=cage.tolerances.clearance_floor,
-            # probes use no randomness: later trials would repeat the first one's
-            probes=cage.planner.probes and trial == 0,
-            space=Space(cage.space),
-        )
+        settings = _query_settings(cage, trial)
         exact = _exact_hold_problem(cage, separation) if trial == 0 else None
+        fields = extra + (tuple(proof_fields) if trial == 0 else ())
         jobs.append(
             QueryJob(
-                cage.name, cage.object, float(separation), trial, seed, cage.config_hash, scene, settings, exact, extra
+                cage.name,
+                cage.object,
+                float(separation),
+                trial,
+                settings.seed,
+                cage.config_hash,
+                scene,
+                settings,
+                exact,
+                fields,
             )
         )
     return jobs
@@ -105,11 +203,19 @@ def _exact_hold_problem(cage, separation: float) -> tuple | None:
     )
 
 
-def execute(job: QueryJob) -> QueryRow:
-    """Run one job and return its row (runs inside a worker process)."""
+def execute(job):
+    """Run one job (runs inside a worker process).
+
+    Returns
+    -------
+    outcome : QueryRow or ProofRecord
+        A :class:`QueryJob`'s row, or a :class:`ProofJob`'s record.
+    """
     from .planning import seed_process
 
     seed_process(job.seed)
+    if isinstance(job, ProofJob):
+        return _execute_proof(job)
     result = run_query(job.scene, job.settings)
     hold = exact = None
     if job.trial == 0 and result.verdict is Verdict.NO_ESCAPE_FOUND and has_soft_parts(job.scene):
@@ -156,17 +262,56 @@ def execute(job: QueryJob) -> QueryRow:
     )
 
 
+def _execute_proof(job: ProofJob) -> ProofRecord:
+    from .proof import prove_cage
+
+    result = prove_cage(job.scene, job.settings)
+    fields = (
+        ("proof", result.outcome.value),
+        ("proof_slack", _finite_or_none(result.slack)),
+        ("proof_cells", int(result.cells)),
+        ("proof_time_s", round(result.time_s, 6)),
+    )
+    if not result.proven:
+        return ProofRecord(job.key, result.outcome.value, fields)
+    hold = None
+    if has_soft_parts(job.scene):  # a proven cage is caged: the soft parts' hold decides grasp_max as usual
+        hold = soft_hold(job.scene, job.query, job.seed)
+    row = QueryRow(
+        cage=job.cage,
+        object=job.object,
+        separation=job.separation,
+        trial=0,
+        seed=job.seed,
+        planner="proof",
+        verdict=Verdict.PROVEN,
+        time_s=round(result.time_s, 6),
+        contact_tolerance=result.contact_tolerance,
+        message=f"proven caged: {result.message}; no planner ran at this separation",
+        soft_samples=None if hold is None else hold.samples,
+        soft_loose=None if hold is None else hold.loose,
+        config_hash=job.config_hash,
+        **dict(fields),
+        **dict(job.row_fields),
+    )
+    return ProofRecord(job.key, result.outcome.value, fields, row)
+
+
 def _finite_or_none(value: float) -> float | None:
     """A row's float, or ``None`` for nan (no such value: JSON has no nan)."""
     return None if value != value else float(value)
 
 
-def _execute_in_worker(job: QueryJob) -> QueryRow:
+def _execute_in_worker(job):
     try:
         return execute(job)
     except Exception as exc:  # a crash in one query must not lose the batch
         log.exception("query failed")
-        raise RuntimeError(f"query {job.cage} s={job.separation} trial={job.trial} failed: {exc}") from None
+        if isinstance(job, ProofJob):
+            what = f"proof {job.cage} s={job.separation}"
+        else:
+            what = f"query {job.cage} s={job.separation} trial={job.trial}"
+        raise RuntimeError(f"{what} failed: {exc}") from None
 
 
 def _exact_hold(problem: tuple) -> str:

@@ -22,7 +22,13 @@ from .units import LengthDisplay
 QUIET, NORMAL, VERBOSE = 0, 1, 2
 
 #: Verdict value -> the counter it adds to.
-COUNTED = {"escaped": "escaped", "no_escape_found": "caged", "uncertified": "uncertified", "invalid_start": "invalid"}
+COUNTED = {
+    "escaped": "escaped",
+    "no_escape_found": "caged",
+    "proven": "caged",
+    "uncertified": "uncertified",
+    "invalid_start": "invalid",
+}
 
 
 def status_lines(stream):

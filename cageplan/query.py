@@ -38,6 +38,7 @@ class Verdict(enum.Enum):
     NO_ESCAPE_FOUND = "no_escape_found"  #: the budget was used up; evidence, not proof
     UNCERTIFIED = "uncertified"  #: planner paths were found but none passed certification
     INVALID_START = "invalid_start"  #: the object penetrates a body at the start
+    PROVEN = "proven"  #: a sound over-approximation of the free space shows no escape path (no planner ran)
 
 
 class Space(enum.Enum):

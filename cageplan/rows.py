@@ -65,6 +65,11 @@ class QueryRow:
     soft_exact : str or None
         The exact planar soft hold (``held``, ``loose``, ``undecided``; :func:`cageplan.planar.free_space.soft_hold`)
         of a planar cage of circular robots around a polygon, which replaces the sampling there.
+    proof : str
+        ``proven``, ``not_proven``, ``budget_exhausted`` or ``invalid_start`` where a proof ran at this separation
+        (:mod:`cageplan.proof`; once per separation, in its trial-0 row), ``skipped`` elsewhere.
+    proof_slack, proof_cells, proof_time_s : float, int, float or None
+        The proof's finest slack (how far a mixed cell's poses stray from its centre), cells and time.
     d_tip, D : float or None
         A hand's fingertip distance and the distance between its soft parts at this separation
         (:meth:`cageplan.cages.hand.HandFamily.row_fields`); ``None`` for other cages.
@@ -102,6 +107,10 @@ class QueryRow:
     soft_samples: int | None = None
     soft_loose: int | None = None
     soft_exact: str | None = None
+    proof: str = "skipped"
+    proof_slack: float | None = None
+    proof_cells: int | None = None
+    proof_time_s: float | None = None
     d_tip: float | None = None
     D: float | None = None
     config_hash: str = ""

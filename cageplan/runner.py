@@ -18,9 +18,10 @@ from pathlib import Path
 from .checkpoint import ROWS_FILE, Checkpoint, key_of, read_rows, row_key  # noqa: F401  (re-exported)
 from .cluster import ClusterPool
 from .errors import ConfigError
-from .jobs import PRELOAD, QueryJob, _execute_in_worker, execute, jobs_for  # noqa: F401  (re-exported)
+from .jobs import PRELOAD, QueryJob, _execute_in_worker, execute, jobs_for, proof_job_for  # noqa: F401  (re-exported)
 from .limits import DEFAULT_LIMITS
 from .progress import NORMAL, BatchProgress
+from .query import Verdict
 from .rows import QueryRow
 from .search import make_search, separation_verdict, summarize
 
@@ -114,19 +115,25 @@ class Runner:
         return summaries, rows
 
     def _loop(self, checkpoint, searches, cages, collected, progress) -> None:
-        """Rounds of jobs until every search is done: each round is the searches' next separations."""
+        """Rounds of jobs until every search is done: each round is the searches' next separations.
+
+        A round first proves the separations of cages whose ``proof`` runs (:class:`~cageplan.jobs.ProofJob`);
+        a proven separation's one row is its proof, and only the others get their trials' queries.
+        """
         done = checkpoint.done
         pool_context = ClusterPool(self.scheduler) if self.scheduler else _Pool(self.workers)
         with pool_context as pool:
             while True:
+                wanted = [(name, s) for name, search in searches.items() for s in search.next_separations()]
+                if not wanted:
+                    break
+                proven, fields = self._prove(pool, checkpoint, cages, wanted, progress)
                 jobs = [
                     job
-                    for name, search in searches.items()
-                    for separation in search.next_separations()
-                    for job in jobs_for(cages[name], separation)
+                    for name, separation in wanted
+                    if (name, separation) not in proven
+                    for job in jobs_for(cages[name], separation, fields.get((name, separation), ()))
                 ]
-                if not jobs:
-                    break
                 batch: dict[tuple, QueryRow] = {}
                 todo = []
                 for job in jobs:
@@ -140,14 +147,44 @@ class Runner:
                     checkpoint.append(row)
                     batch[row.key] = row
                     progress.update(row)
+                by_cage: dict[tuple, list] = {}
+                for (name, separation), row in proven.items():
+                    collected[name].append(row)
+                    by_cage[(name, separation)] = [row.verdict]
                 for job in jobs:
                     collected[job.cage].append(batch[job.key])
-                by_cage: dict[tuple, list] = {}
-                for job in jobs:
                     by_cage.setdefault((job.cage, job.separation), []).append(batch[job.key].verdict)
                 for (name, separation), verdicts in by_cage.items():
                     searches[name].record(separation, separation_verdict(verdicts))
         progress.set_total(progress.counts.done)
+
+    def _prove(self, pool, checkpoint, cages, wanted, progress) -> tuple[dict, dict]:
+        """Prove the separations that want it; ``(proven rows, proof fields of the others)`` by (cage, s)."""
+        done = checkpoint.done
+        proven, fields, todo = {}, {}, []
+        for name, separation in wanted:
+            cage = cages[name]
+            if not cage.proof.runs_for(cage):
+                continue
+            job = proof_job_for(cage, separation)
+            earlier = done.get(job.key)
+            if earlier is not None:  # resumed: the trial-0 row says what the proof found
+                if earlier.verdict is Verdict.PROVEN:
+                    proven[(name, separation)] = earlier
+                    self.reused += 1
+                    progress.update(earlier, reused=True)
+                continue
+            todo.append(job)
+        jobs = {job.key: job for job in todo}
+        for record in pool.map_unordered(todo):
+            job = jobs[record.job_key]
+            if record.proven:
+                checkpoint.append(record.row)
+                progress.update(record.row)
+                proven[(job.cage, job.separation)] = record.row
+            else:
+                fields[(job.cage, job.separation)] = record.fields
+        return proven, fields
 
 
 def _quiet_worker() -> None:

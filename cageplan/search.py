@@ -16,7 +16,10 @@ from .query import Verdict
 log = logging.getLogger(__name__)
 
 #: Precedence when trials of one separation disagree: one certified escape decides.
-_PRECEDENCE = (Verdict.ESCAPED, Verdict.INVALID_START, Verdict.UNCERTIFIED, Verdict.NO_ESCAPE_FOUND)
+#: A proof counts as caged, below everything else: an escape beside a proof would show the bug, not hide it.
+_PRECEDENCE = (Verdict.ESCAPED, Verdict.INVALID_START, Verdict.UNCERTIFIED, Verdict.NO_ESCAPE_FOUND, Verdict.PROVEN)
+#: Verdicts of a caged separation: evidence within the budget, or proof.
+CAGED = (Verdict.NO_ESCAPE_FOUND, Verdict.PROVEN)
 
 
 def separation_verdict(verdicts) -> Verdict:
@@ -61,7 +64,7 @@ class BisectSearch:
     def next_separations(self) -> list[float]:
         if self._pending:
             return [s for s in self._pending if s not in self.verdicts]
-        caged = self.verdicts.get(self.low) is Verdict.NO_ESCAPE_FOUND
+        caged = self.verdicts.get(self.low) in CAGED
         escaped = self.verdicts.get(self.high) is Verdict.ESCAPED
         if not (caged and escaped) or self.high - self.low <= self.tolerance:
             return []
@@ -76,7 +79,7 @@ class BisectSearch:
         if separation not in (self.low, self.high) and self.low < separation < self.high:
             if verdict is Verdict.ESCAPED:
                 self.high = separation
-            elif verdict is Verdict.NO_ESCAPE_FOUND:
+            elif verdict in CAGED:
                 self.low = separation
             else:  # invalid or uncertified: cannot bracket further
                 self.tolerance = float("inf")
@@ -110,6 +113,16 @@ class CageSummary:
         The largest caged separation (below ``escape_min``) at which no pose
         sampled in the caged component was loose: there the rigid parts cage
         the object and the soft parts hold it (:func:`cageplan.soft.soft_hold`).
+    proven_caged_max : float or None
+        The largest separation where a proof (:mod:`cageplan.proof`) showed that no escape exists. The three
+        levels read: proven up to ``proven_caged_max`` <= ``caged_max`` (evidence) < ``escape_min`` (certified).
+    proofs : int
+        Separations where a proof ran; ``proof_time_s`` their time.
+    planner_time_saved_s : float or None
+        The planner time the proven separations did not spend: their trials at the mean time of this cage's caged
+        trials (``None`` without caged trials to measure it by).
+    proof_conflicts : tuple of float
+        Proven separations at or above ``escape_min``: a proof beside a certified escape is a bug, and reported.
     """
 
     cage: str
@@ -135,6 +148,11 @@ class CageSummary:
     grasp_max: float | None = None
     soft_holds: dict = field(default_factory=dict)
     max_checks: int | None = None
+    proven_caged_max: float | None = None
+    proofs: int = 0
+    proof_time_s: float = 0.0
+    planner_time_saved_s: float | None = None
+    proof_conflicts: tuple = ()
 
     def row(self) -> dict:
         """Flat row for ``summary.csv`` (docs/architecture.md §8 columns first)."""
@@ -160,6 +178,10 @@ class CageSummary:
             "resolution": self.resolution,
             "soft_contact_max": self.soft_contact_max,
             "grasp_max": self.grasp_max,
+            "proven_caged_max": self.proven_caged_max,
+            "proofs": self.proofs,
+            "proof_time_s": round(self.proof_time_s, 3),
+            "planner_time_saved_s": None if self.planner_time_saved_s is None else round(self.planner_time_saved_s, 3),
         }
         row.update(self.analytic)
         return row
@@ -181,11 +203,13 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
     verdicts = {s: separation_verdict(v) for s, v in sorted(by_separation.items())}
     escaped = [s for s, v in verdicts.items() if v is Verdict.ESCAPED]
     escape_min = min(escaped) if escaped else None
-    caged = [s for s, v in verdicts.items() if v is Verdict.NO_ESCAPE_FOUND and (escape_min is None or s < escape_min)]
+    caged = [s for s, v in verdicts.items() if v in CAGED and (escape_min is None or s < escape_min)]
     caged_max = max(caged) if caged else None
-    monotone = not any(
-        v is Verdict.NO_ESCAPE_FOUND and escape_min is not None and s > escape_min for s, v in verdicts.items()
-    )
+    proven = [s for s, v in verdicts.items() if v is Verdict.PROVEN]
+    monotone = not any(v in CAGED and escape_min is not None and s > escape_min for s, v in verdicts.items())
+    proofs = [r for r in rows if r.proof not in (None, "skipped")]
+    caged_rows = [r for r in rows if r.verdict is Verdict.NO_ESCAPE_FOUND]
+    per_trial = sum(r.time_s for r in caged_rows) / len(caged_rows) if caged_rows else None
     margins = [float(r.margin) for r in rows if r.margin is not None]
     contacts = [float(r.contact_tolerance) for r in rows if r.contact_tolerance is not None]
     resolutions = [float(r.resolution) for r in rows if r.resolution is not None]
@@ -219,4 +243,10 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         soft_contact_max=cage.family.soft_contact_max,
         grasp_max=grasp_max,
         soft_holds=holds,
+        proven_caged_max=max(proven) if proven else None,
+        proofs=len(proofs),
+        proof_time_s=float(sum(r.proof_time_s or 0.0 for r in proofs)),
+        # a proven separation runs no planner: its trials would have cost about what caged trials cost here
+        planner_time_saved_s=None if per_trial is None else per_trial * cage.planner.trials * len(proven),
+        proof_conflicts=tuple(s for s in proven if escape_min is not None and s >= escape_min),
     )

@@ -77,7 +77,7 @@ def pins_text(radius=0.005):
 
 @pytest.fixture(scope="module")
 def results(tmp_path_factory):
-    """A finished `cageplan verify` folder: 'escape' escapes at 0.04 and 0.06, 'caged' does not at 0.03."""
+    """A finished `cageplan verify` folder: 'escape' escapes at 0.04 and 0.06, 'caged' is proven caged at 0.03."""
     root = tmp_path_factory.mktemp("view")
     block = trimesh.creation.box(extents=[0.03, 0.02, 0.015])
     block.apply_translation(MESH_OFFSET)
@@ -87,7 +87,11 @@ def results(tmp_path_factory):
     out = root / "out"
     assert main(["verify", str(config), "--out", str(out), "--no-plots", "-q"]) == 0
     verdicts = {(r["cage"], r["separation"]): r["verdict"] for r in map(json.loads, (out / "queries.jsonl").open())}
-    assert verdicts == {("escape", 0.04): "escaped", ("escape", 0.06): "escaped", ("caged", 0.03): "no_escape_found"}
+    assert verdicts == {
+        ("escape", 0.04): "escaped",
+        ("escape", 0.06): "escaped",
+        ("caged", 0.03): "proven",
+    }  # a sphere: proven by default
     return out
 
 
@@ -134,7 +138,7 @@ def test_default_separation_without_an_escape_is_caged_max_and_the_page_says_the
     assert document["lines"][1] == (
         "no certified escape at any separation: showing caged_max = 0.03 m, the largest separation where none was found"
     )
-    assert document["notes"] == ["no certified escape at 0.03 m (1 no_escape_found): no path to show"]
+    assert document["notes"] == ["proven caged at 0.03 m: no escape path exists, so there is none to show"]
 
 
 def test_write_show_writes_a_self_contained_page_and_a_glb_that_loads_back(results, tmp_path):

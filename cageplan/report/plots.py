@@ -10,6 +10,7 @@ log = logging.getLogger(__name__)
 VERDICT_STYLE = {
     "escaped": ("tab:red", "o"),
     "no_escape_found": ("tab:blue", "s"),
+    "proven": ("tab:green", "D"),
     "uncertified": ("tab:orange", "^"),
     "invalid_start": ("tab:gray", "x"),
 }

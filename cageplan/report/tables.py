@@ -121,20 +121,30 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
         "not exist.",
         "",
     ]
+    if any(s.proofs for s in summaries):
+        lines += [
+            "`proven_caged_max` is the largest separation where a proof ran and showed that no escape exists: the "
+            "start's component of a sound over-approximation of the free space never reaches the far region "
+            "(`cageplan/proof`). The three levels read: proven up to `proven_caged_max` ≤ `caged_max` (evidence) "
+            "< `escape_min` (certified).",
+            "",
+        ]
     # the sufficient bound beside the empirical range, where any cage of the batch has one
     bounded = any("analytic_caged_max" in s.analytic for s in summaries)
-    extra = " analytic_caged_max |" if bounded else ""
+    proofs = any(s.proofs for s in summaries)
+    extra = (" analytic_caged_max |" if bounded else "") + (" proven_caged_max |" if proofs else "")
     lines += [
         f"Lengths in {length.display} (full precision, in {units}, in summary.csv and summary.json).",
         "",
         "| cage | object | type | contact_separation | caged_max | escape_min | monotone | queries | time_s |" + extra,
-        "|---|---|---|---|---|---|---|---|---|" + ("---|" if bounded else ""),
+        "|---|---|---|---|---|---|---|---|---|" + ("---|" if bounded else "") + ("---|" if proofs else ""),
     ]
     for s in summaries:
         lines.append(
             f"| {s.cage} | {s.object} | {s.type} | {shown(s.contact_separation)} | {shown(s.caged_max)} | "
             f"{shown(s.escape_min)} | {'yes' if s.monotone else 'no'} | {s.queries} | {s.time_s:.2f} |"
             + (f" {shown(s.analytic.get('analytic_caged_max'))} |" if bounded else "")
+            + (f" {shown(s.proven_caged_max)} |" if proofs else "")
         )
     if overview:
         lines += ["", f"![escape distances of every cage]({overview})"]
@@ -165,6 +175,21 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
                     f"certified for the object eroded by δ = {s.contact_tolerance:.3g} {s.units}, which narrows "
                     "it by 2δ."
                 )
+        if s.proofs:
+            saved = (
+                "" if s.planner_time_saved_s is None else f": about {s.planner_time_saved_s:.3g} s of planning spared"
+            )
+            lines += [
+                "",
+                f"Proofs ran at {s.proofs} separations ({s.proof_time_s:.3g} s): `proven_caged_max` = "
+                f"{_md(s.proven_caged_max)}. Proven separations ran no planner{saved}.",
+            ]
+            if s.proof_conflicts:
+                lines += [
+                    "",
+                    f"**A proof at {', '.join(_md(c) for c in s.proof_conflicts)} lies at or above `escape_min`: a "
+                    "proof beside a certified escape is a bug. Please report it.**",
+                ]
         if s.soft_contact_max is not None:
             lines.append("")
             lines.append(

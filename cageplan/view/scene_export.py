@@ -32,6 +32,7 @@ from ..checkpoint import ROWS_FILE, read_rows
 from ..errors import ConfigError
 from ..geometry.transforms import matrix_to_quat, pose_matrix, quat_angle, quat_to_matrix
 from ..query import Verdict
+from ..search import CAGED
 
 log = logging.getLogger(__name__)
 
@@ -254,11 +255,7 @@ def choose_separation(results: ResultsFolder, cage: str, separation: float | Non
     else:
         escaped = [r.separation for r in rows if r.verdict is Verdict.ESCAPED]
         escape_min = min(escaped) if escaped else None
-        caged = [
-            r.separation
-            for r in rows
-            if r.verdict is Verdict.NO_ESCAPE_FOUND and (escape_min is None or r.separation < escape_min)
-        ]
+        caged = [r.separation for r in rows if r.verdict in CAGED and (escape_min is None or r.separation < escape_min)]
         caged_max = max(caged) if caged else None
     if escape_min is not None:
         return _match(queried, escape_min), (
@@ -400,6 +397,8 @@ def cage_view(results: ResultsFolder, config, cage: str | None, separation: floa
             f"(no 'path' in {ROWS_FILE}); rerun `cageplan verify CONFIG --out {results.directory} --overwrite` "
             "to replay the escape"
         )
+    elif verdicts.get(Verdict.PROVEN.value):
+        notes.append(f"proven caged at {_number(value, units)}: no escape path exists, so there is none to show")
     else:
         counts = ", ".join(f"{n} {v}" for v, n in sorted(verdicts.items()))
         notes.append(f"no certified escape at {_number(value, units)} ({counts}): no path to show")
