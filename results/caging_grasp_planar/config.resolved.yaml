@@ -17,6 +17,9 @@ raw:
       start: 0.0
       stop: 0.03
       step: 0.002
+    margin: &id003
+      samples: 16
+      seed: 1
   objects:
     tee:
       polygon:
@@ -67,6 +70,7 @@ raw:
     object: tee
     robots: *id001
     separation: *id002
+    margin: *id003
     formation:
       positions:
       - - 0.0
@@ -81,6 +85,7 @@ raw:
     object: ell
     robots: *id001
     separation: *id002
+    margin: *id003
     formation:
       rays:
         angles:
@@ -93,6 +98,7 @@ raw:
     object: aitch
     robots: *id001
     separation: *id002
+    margin: *id003
     formation:
       rays:
         angles:
@@ -105,6 +111,7 @@ raw:
     object: you
     robots: *id001
     separation: *id002
+    margin: *id003
     formation:
       rays:
         angles:
@@ -117,6 +124,7 @@ raw:
     object: cross
     robots: *id001
     separation: *id002
+    margin: *id003
     formation:
       rays:
         angles:
@@ -129,6 +137,7 @@ raw:
     object: rectangle
     robots: *id001
     separation: *id002
+    margin: *id003
     formation:
       rays:
         angles:
@@ -141,6 +150,7 @@ raw:
     object: rectangle
     robots: *id001
     separation: *id002
+    margin: *id003
     formation:
       rays:
         angles:
@@ -183,7 +193,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e577d711b3d434f6
+  config_hash: f22f4ad1c07517b9
 - name: ell-rays
   type: robots
   object: ell
@@ -220,7 +230,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: ef588f48b5aae96b
+  config_hash: 3d4389be0c318e05
 - name: aitch-rays
   type: robots
   object: aitch
@@ -257,7 +267,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 661149882ffcee4c
+  config_hash: ad8a2f8b6f8fca8e
 - name: you-rays
   type: robots
   object: you
@@ -294,7 +304,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d77548ee42ff4f17
+  config_hash: 5da95df07f08c606
 - name: cross-rays
   type: robots
   object: cross
@@ -331,7 +341,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: afd12849a4e6a567
+  config_hash: e14b4a945eddcc06
 - name: rectangle-three
   type: robots
   object: rectangle
@@ -368,7 +378,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 74ca4461af670954
+  config_hash: 3e20092ba5a1288e
 - name: rectangle-two
   type: robots
   object: rectangle
@@ -405,4 +415,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d3a6e9d90603c9a1
+  config_hash: 506cb308c1824cb4

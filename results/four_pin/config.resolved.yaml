@@ -208,7 +208,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 99a0e082ab1048b3
+  config_hash: 6ffcf71567665308
 - name: hex_nut-roll20
   type: four-pin
   object: hex_nut
@@ -237,7 +237,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1e3563acea97d3d3
+  config_hash: 622f79bebc7d80a4
 - name: block-roll0
   type: four-pin
   object: block
@@ -266,7 +266,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8d9da85fbc135492
+  config_hash: 5c462218bb999e78
 - name: block-roll20
   type: four-pin
   object: block
@@ -295,7 +295,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 76834b01fe9614d6
+  config_hash: 9281b76f8b5a9615
 - name: gear-roll0
   type: four-pin
   object: gear
@@ -324,7 +324,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 32159e033679f1b4
+  config_hash: a0eec7cb06b146ba
 - name: gear-roll20
   type: four-pin
   object: gear
@@ -353,7 +353,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6d9b3f6b8a7dbd19
+  config_hash: 8789faad2aaa0fdc
 - name: bracket-roll0
   type: four-pin
   object: bracket
@@ -382,7 +382,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5cce34a2e202b036
+  config_hash: acdfb9e3837d6723
 - name: bracket-roll20
   type: four-pin
   object: bracket
@@ -411,7 +411,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1ba3ad031bc6e701
+  config_hash: 8afee7fa4e6fd2d6
 - name: piston-roll0
   type: four-pin
   object: piston
@@ -440,4 +440,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e266289060a53ca9
+  config_hash: 1fae98e80bd20882

@@ -94,7 +94,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 555781b8dd951cbb
+  config_hash: c04d8828e258bf97
 - name: tetrahedron-vf-cup-plate
   type: vertex-face
   object: tetrahedron
@@ -128,4 +128,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b7ebbcf1fd87039d
+  config_hash: 04d4f5c69006d5f5
