@@ -9,7 +9,9 @@
 # Pairs that do not exist on a hull (a box has no strict vertex-face or edge-edge pair: its
 # width pairs are face-face) are listed by `cageplan pairs`, not caged.
 units: m
-planner: {checks: 20000, time_limit: 10, trials: 3, seed: 1}   # a check budget: the same table on any machine; the time limit only caps a slow one
+# a check budget: the same table on any machine; the time limit only caps a slow one (at 10 s it bound on a loaded
+# 2-core machine in 46 rows, and a KPIECE1 run that had found the cone's escape at 80k checks stopped at 65k)
+planner: {checks: 20000, time_limit: 60, trials: 3, seed: 1}
 definitions:   # free-form; holds YAML anchors
   - &ring ../effectors/torus_ring.yaml
   - &plate ../effectors/plate.yaml
@@ -50,6 +52,8 @@ cages:
     separation: {above_contact: [0, 0.07], step: 0.01}
     search: bisect
     tolerance: 0.001
+    # the passage near the threshold is narrow: RRT found it in 1 of 6 seeds with 20k checks, 2 of 4 with 100k
+    planner: {checks: 100000}
   - name: tetrahedron-ee-1cm
     type: edge-edge
     object: tetrahedron
