@@ -121,6 +121,8 @@ class CageSummary:
     planner_time_saved_s : float or None
         The planner time the proven separations did not spend: their trials at the mean time of this cage's caged
         trials (``None`` without caged trials to measure it by).
+    planner_trials_skipped : int
+        Planner trials the proven separations did not run.
     proof_conflicts : tuple of float
         Proven separations at or above ``escape_min``: a proof beside a certified escape is a bug, and reported.
     """
@@ -152,6 +154,7 @@ class CageSummary:
     proofs: int = 0
     proof_time_s: float = 0.0
     planner_time_saved_s: float | None = None
+    planner_trials_skipped: int = 0
     proof_conflicts: tuple = ()
 
     def row(self) -> dict:
@@ -182,6 +185,7 @@ class CageSummary:
             "proofs": self.proofs,
             "proof_time_s": round(self.proof_time_s, 3),
             "planner_time_saved_s": None if self.planner_time_saved_s is None else round(self.planner_time_saved_s, 3),
+            "planner_trials_skipped": self.planner_trials_skipped,
         }
         row.update(self.analytic)
         return row
@@ -248,5 +252,6 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         proof_time_s=float(sum(r.proof_time_s or 0.0 for r in proofs)),
         # a proven separation runs no planner: its trials would have cost about what caged trials cost here
         planner_time_saved_s=None if per_trial is None else per_trial * cage.planner.trials * len(proven),
+        planner_trials_skipped=cage.planner.trials * len(proven),
         proof_conflicts=tuple(s for s in proven if escape_min is not None and s >= escape_min),
     )

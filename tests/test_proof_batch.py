@@ -56,7 +56,7 @@ def test_separations_below_the_threshold_are_proven_and_run_no_planner(batch):
     assert rows[(38.0, 1)].proof == "skipped"  # the proof runs once per separation, in its trial-0 row
     summary = result.summary("pins")
     assert (summary.proven_caged_max, summary.caged_max, summary.escape_min) == (33.0, 33.0, 38.0)
-    assert summary.proofs == 3 and summary.proof_conflicts == ()
+    assert summary.proofs == 3 and summary.proof_conflicts == () and summary.planner_trials_skipped == 4
 
 
 def test_the_summary_states_the_three_levels_and_resume_proves_nothing_twice(batch):

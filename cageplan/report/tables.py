@@ -177,12 +177,15 @@ def markdown(summaries, provenance: dict, plots: dict, overview: str | None = No
                 )
         if s.proofs:
             saved = (
-                "" if s.planner_time_saved_s is None else f": about {s.planner_time_saved_s:.3g} s of planning spared"
+                ""
+                if s.planner_time_saved_s is None
+                else f", about {s.planner_time_saved_s:.3g} s at this cage's caged-trial time"
             )
             lines += [
                 "",
                 f"Proofs ran at {s.proofs} separations ({s.proof_time_s:.3g} s): `proven_caged_max` = "
-                f"{_md(s.proven_caged_max)}. Proven separations ran no planner{saved}.",
+                f"{_md(s.proven_caged_max)}. Proven separations ran no planner: {s.planner_trials_skipped} planner "
+                f"trials skipped{saved}.",
             ]
             if s.proof_conflicts:
                 lines += [
