@@ -145,7 +145,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: cc67d40ca37b9e5d
+  config_hash: e04640bffa877ad5
 - name: ring-three-finger
   type: hand
   object: ring
@@ -180,7 +180,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a71059238a0dae46
+  config_hash: d9df92885103aad2
 - name: ball-two-finger
   type: hand
   object: ball
@@ -212,7 +212,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 83f76b6becb4c847
+  config_hash: 6abbf372dbf16c2d
 - name: ball-three-finger
   type: hand
   object: ball
@@ -248,7 +248,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1e9eb8b966dbac8a
+  config_hash: f3cbdf9bef528a36
 - name: can-two-finger
   type: hand
   object: can
@@ -280,7 +280,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 14148435e39bf9a4
+  config_hash: 9ebf62230f301ff5
 - name: can-three-finger
   type: hand
   object: can
@@ -316,4 +316,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d229b549a20f4aa8
+  config_hash: 42a6095a111e2678

@@ -187,7 +187,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 30df428c2d6fdf3d
+  config_hash: 4cd3ad44ba6bc7ee
 - name: cuboid-four-jaw
   type: jaws
   object: cuboid
@@ -223,7 +223,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e8e4ce823a5978b2
+  config_hash: 5c1e1cb4801d0562
 - name: ring-four-jaw
   type: jaws
   object: ring
@@ -259,7 +259,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 87b36d0496162294
+  config_hash: 3f93fe81acfd8b16
 - name: tube-four-jaw
   type: jaws
   object: tube
@@ -295,7 +295,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5f8bb40360d6080d
+  config_hash: 122b1333c38f7ec8
 - name: cup-four-jaw
   type: jaws
   object: cup
@@ -331,7 +331,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5e86748b7a69fb22
+  config_hash: 9b18b5411ae4ee8b
 - name: dumbbell-four-jaw
   type: jaws
   object: dumbbell
@@ -367,7 +367,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 59a5fb85ce4908d0
+  config_hash: 0f2d334158009b45
 - name: bulb-four-jaw
   type: jaws
   object: bulb
@@ -403,4 +403,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 60804870b1e7e5f6
+  config_hash: bda5ec7c591e850f

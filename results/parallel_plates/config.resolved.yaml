@@ -82,4 +82,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b1abed3c950b345b
+  config_hash: 403cf30adcdcf35b

@@ -143,4 +143,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 364dbe42eb089553
+  config_hash: 6aa44aca212fd890

@@ -158,4 +158,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 77350bff707cb7c3
+  config_hash: 7dd395db4a9f1d63
