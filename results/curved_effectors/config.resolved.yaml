@@ -4,7 +4,7 @@ raw:
   units: m
   planner:
     checks: 20000
-    time_limit: 10
+    time_limit: 60
     trials: 3
     seed: 1
   definitions:
@@ -78,6 +78,8 @@ raw:
       step: 0.01
     search: bisect
     tolerance: 0.001
+    planner:
+      checks: 100000
   - name: tetrahedron-ee-1cm
     type: edge-edge
     object: tetrahedron
@@ -511,7 +513,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -521,7 +523,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1b54979db152589b
+  config_hash: a020b87730d9936f
 - name: tetrahedron-vv-1mm
   type: vertex-vertex
   object: tetrahedron
@@ -542,7 +544,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -552,7 +554,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 155d900fd387f4d8
+  config_hash: add64090e734d856
 - name: tetrahedron-vf-1cm
   type: vertex-face
   object: tetrahedron
@@ -573,7 +575,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -583,7 +585,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b129866881bfbe40
+  config_hash: 8aa70044bb79076d
 - name: tetrahedron-vf-1mm
   type: vertex-face
   object: tetrahedron
@@ -604,8 +606,8 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
-    checks: 20000
+    time_limit: 60.0
+    checks: 100000
     trials: 3
     seed: 1
     resolution: null
@@ -614,7 +616,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b085ccf700cf60e1
+  config_hash: c3148495d6fe471a
 - name: tetrahedron-ee-1cm
   type: edge-edge
   object: tetrahedron
@@ -635,7 +637,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -645,7 +647,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0b21c89ab38c4955
+  config_hash: c9c9d55532c76a70
 - name: tetrahedron-ee-1mm
   type: edge-edge
   object: tetrahedron
@@ -666,7 +668,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -676,7 +678,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6f70f0dcb97c3590
+  config_hash: d6c6418d252cba48
 - name: box-vv-1cm
   type: vertex-vertex
   object: box
@@ -697,7 +699,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -707,7 +709,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 592091abd323845e
+  config_hash: c6e88a5ca998b71f
 - name: box-vv-1mm
   type: vertex-vertex
   object: box
@@ -728,7 +730,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -738,7 +740,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5ea5b5b268ab9e07
+  config_hash: 02f1b18a1ebacc4d
 - name: cone-vv-1cm
   type: vertex-vertex
   object: cone
@@ -759,7 +761,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -769,7 +771,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 65c6d4f2e1152a64
+  config_hash: e2a3c02b2675e018
 - name: cone-vv-1mm
   type: vertex-vertex
   object: cone
@@ -790,7 +792,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -800,7 +802,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 9c46896dd330ebcb
+  config_hash: 8aa93466771e8a14
 - name: cone-vf-1cm
   type: vertex-face
   object: cone
@@ -821,7 +823,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -831,7 +833,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1257e91c0d52ebe7
+  config_hash: b7326fd321323457
 - name: cone-vf-1mm
   type: vertex-face
   object: cone
@@ -852,7 +854,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -862,7 +864,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b3d28a9b1e031e4e
+  config_hash: 2d6e99f4a9c8fbf6
 - name: cone_like-vv-1cm
   type: vertex-vertex
   object: cone_like
@@ -883,7 +885,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -893,7 +895,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a52a9f4ef84d3f51
+  config_hash: 8f05903ad6cf0f81
 - name: cone_like-vv-1mm
   type: vertex-vertex
   object: cone_like
@@ -914,7 +916,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -924,7 +926,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 22a4cf20b4eac1aa
+  config_hash: 8b9c5a1f2a1af6a6
 - name: cone_like-vf-1cm
   type: vertex-face
   object: cone_like
@@ -945,7 +947,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 80000
     trials: 3
     seed: 1
@@ -955,7 +957,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 17a8abfced24e6cc
+  config_hash: 3ad16db98ec51d2c
 - name: cone_like-vf-1mm
   type: vertex-face
   object: cone_like
@@ -976,7 +978,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 80000
     trials: 3
     seed: 1
@@ -986,7 +988,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 220013add60ee014
+  config_hash: 6badc149fd983d87
 - name: cone_like-ee-1cm
   type: edge-edge
   object: cone_like
@@ -1007,7 +1009,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1017,7 +1019,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c8df3bba3be9cf4f
+  config_hash: faf6cb888ba651f9
 - name: cone_like-ee-1mm
   type: edge-edge
   object: cone_like
@@ -1038,7 +1040,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1048,7 +1050,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: fdd952fc588b1b7e
+  config_hash: c615ab5d8de4a7c1
 - name: spindle-vv-1cm
   type: vertex-vertex
   object: spindle
@@ -1069,7 +1071,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1079,7 +1081,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f0fda815aed76bac
+  config_hash: a7221444059d3198
 - name: spindle-vv-1mm
   type: vertex-vertex
   object: spindle
@@ -1100,7 +1102,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1110,7 +1112,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d52b6b4cfc08afe1
+  config_hash: 1b8b77efdbf0b92f
 - name: rock-vv-1cm
   type: vertex-vertex
   object: rock
@@ -1131,7 +1133,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1141,7 +1143,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 143c41316f49dd51
+  config_hash: 18fdd7a658d8dae8
 - name: rock-vv-1mm
   type: vertex-vertex
   object: rock
@@ -1162,7 +1164,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1172,7 +1174,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: ec4c001f77f049f3
+  config_hash: 6c0147b45323057f
 - name: rock-vf-1cm
   type: vertex-face
   object: rock
@@ -1193,7 +1195,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1203,7 +1205,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 726b4db10dd292b9
+  config_hash: 2045e350e80969c9
 - name: rock-vf-1mm
   type: vertex-face
   object: rock
@@ -1224,7 +1226,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1234,7 +1236,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a81b6dcb1a085e15
+  config_hash: db9643bf66930cef
 - name: rock-ee-1cm
   type: edge-edge
   object: rock
@@ -1255,7 +1257,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1265,7 +1267,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6d9a15c4aac580f6
+  config_hash: c5a5631027862a33
 - name: rock-ee-1mm
   type: edge-edge
   object: rock
@@ -1286,7 +1288,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1296,7 +1298,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: fbd9a58836748940
+  config_hash: f71b2e738ecc504f
 - name: pyramid-vv-1cm
   type: vertex-vertex
   object: pyramid
@@ -1317,7 +1319,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1327,7 +1329,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: bdafdd072dd7d598
+  config_hash: 5342a8100e12f512
 - name: pyramid-vv-1mm
   type: vertex-vertex
   object: pyramid
@@ -1348,7 +1350,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1358,7 +1360,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d467363648e694cd
+  config_hash: 5339b6878bab8b97
 - name: pyramid-vf-1cm
   type: vertex-face
   object: pyramid
@@ -1379,7 +1381,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1389,7 +1391,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a91503cb6720a762
+  config_hash: 002632555e71bda6
 - name: pyramid-vf-1mm
   type: vertex-face
   object: pyramid
@@ -1410,7 +1412,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1420,7 +1422,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5b0c9e8e2cca7d5f
+  config_hash: 04120312874a4d4f
 - name: spindle-vv-cups-1cm
   type: vertex-vertex
   object: spindle
@@ -1441,7 +1443,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1451,7 +1453,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 29d9d28fa13c805e
+  config_hash: c0e9512e48b5870b
 - name: cone-vf-cup-1cm
   type: vertex-face
   object: cone
@@ -1472,7 +1474,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1482,7 +1484,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e997c47b93f061c6
+  config_hash: 7dbcab552483647d
 - name: spindle-vv-cups-1mm
   type: vertex-vertex
   object: spindle
@@ -1503,7 +1505,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1513,7 +1515,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 790c4f06c9d9be18
+  config_hash: 21e5ae40cf78f4e6
 - name: cone-vf-cup-1mm
   type: vertex-face
   object: cone
@@ -1534,7 +1536,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1544,7 +1546,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1ada4ba0ffe276d2
+  config_hash: a6fcd26837c8a63b
 - name: pyramid-vf-cup-1cm
   type: vertex-face
   object: pyramid
@@ -1565,7 +1567,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1575,7 +1577,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5a788749b925a682
+  config_hash: 0c926a8010ce5024
 - name: pyramid-vf-cup-1mm
   type: vertex-face
   object: pyramid
@@ -1596,7 +1598,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1606,7 +1608,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 215284b37ae5319e
+  config_hash: 5a2d9e9a805dfbb3
 - name: tetrahedron-ee-long-1cm
   type: edge-edge
   object: tetrahedron
@@ -1627,7 +1629,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1637,7 +1639,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f5f6122bf98c9208
+  config_hash: 94d43df912c8e972
 - name: tetrahedron-ee-long-1mm
   type: edge-edge
   object: tetrahedron
@@ -1658,7 +1660,7 @@ cages:
     - RRT
     - KPIECE1
     - RRTConnect
-    time_limit: 10.0
+    time_limit: 60.0
     checks: 20000
     trials: 3
     seed: 1
@@ -1668,4 +1670,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3768b56ad3585d09
+  config_hash: 8852157dba851135
