@@ -12,6 +12,6 @@ never reaches the escape query's far region. The modules:
 - :mod:`~cageplan.proof.prove`: the entry point, settings and result.
 """
 
-from .prove import ProofOutcome, ProofResult, ProofSettings, far_region, prove_cage
+from .prove import ProofOutcome, ProofResult, ProofSettings, central_ball, far_region, prove_cage
 
-__all__ = ["ProofOutcome", "ProofResult", "ProofSettings", "far_region", "prove_cage"]
+__all__ = ["ProofOutcome", "ProofResult", "ProofSettings", "central_ball", "far_region", "prove_cage"]

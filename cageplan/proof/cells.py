@@ -92,15 +92,12 @@ def quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """
     aw, ax, ay, az = np.moveaxis(a, -1, 0)
     bw, bx, by, bz = np.moveaxis(b, -1, 0)
-    return np.stack(
-        [
-            aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw,
-        ],
-        axis=-1,
-    )
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = aw * bw - ax * bx - ay * by - az * bz
+    out[..., 1] = aw * bx + ax * bw + ay * bz - az * by
+    out[..., 2] = aw * by - ax * bz + ay * bw + az * bx
+    out[..., 3] = aw * bz + ax * by - ay * bx + az * bw
+    return out
 
 
 def quat_matrices(quats: np.ndarray) -> np.ndarray:
@@ -398,7 +395,9 @@ class RotationGrid:
         return (facets == facet) & inside.all(axis=1)
 
     # -- adjacency --------------------------------------------------------------------------------------------------
-    def adjacent(self, a: np.ndarray, theta_a: np.ndarray, b: np.ndarray, theta_b: np.ndarray) -> np.ndarray:
+    def adjacent(
+        self, a: np.ndarray, theta_a: np.ndarray, b: np.ndarray, theta_b: np.ndarray, inner: np.ndarray | None = None
+    ) -> np.ndarray:
         """Whether two cells' balls meet, modulo the symmetry: a superset of the cells that touch.
 
         Parameters
@@ -406,6 +405,9 @@ class RotationGrid:
         a, b : (n, 3) or (n, 4) float
             Centres (see :meth:`centres`).
         theta_a, theta_b : (n,) float
+        inner : (n,) bool, optional
+            Pairs where both cells' balls lie inside the fundamental domain (:meth:`inner`): only the identity can
+            join them (the images of one ball lie in the other tiles of the domain, which the other ball misses).
 
         Returns
         -------
@@ -413,7 +415,39 @@ class RotationGrid:
         """
         if self.kind is RotationKind.NONE:
             return np.ones(len(a), dtype=bool)
-        return self.distance(a, b) <= theta_a + theta_b + ADJACENCY_MARGIN
+        reach = theta_a + theta_b + ADJACENCY_MARGIN
+        dot = np.einsum("nk,nk->n", a, b)
+        if self.kind is RotationKind.S2:
+            # arccos(dot) <= reach  <=>  dot >= cos(reach), with the reach capped at π
+            return (np.abs(dot) if self.flip else dot) >= np.cos(np.minimum(reach, np.pi))
+        # a rotation angle 2 arccos|<a, b>| <= reach  <=>  |<a, b>| >= cos(reach / 2)
+        limit = np.cos(np.minimum(0.5 * reach, 0.5 * np.pi))
+        ok = np.abs(dot) >= limit
+        if len(self.group) > 1:
+            test = ~ok if inner is None else ~ok & ~inner
+            if test.any():
+                # <a, b g> = Re(a conj(g) conj(b)) = Re(conj(b) a conj(g)) = <conj(b) a, g>: one product per pair
+                relative = quat_multiply(b[test] * np.array([1.0, -1.0, -1.0, -1.0]), a[test])
+                ok[test] = np.abs(relative @ self.group[1:].T).max(axis=1) >= limit[test]
+        return ok
+
+    def inner(self, centres: np.ndarray, theta: np.ndarray) -> np.ndarray:
+        """Whether each cell's ball lies in the interior of the fundamental domain (SO3 with a symmetry group).
+
+        The domain is bounded by the bisectors ``<q, 1 - s g> = 0`` (``s = ±1``): the ball of angular radius
+        ``θ/2`` about a unit quaternion ``c`` on the identity's side stays inside when
+        ``<c, 1 - s g> / |1 - s g| >= sin(θ/2)`` for every ``g`` and ``s``.
+        """
+        if self.kind is not RotationKind.SO3 or len(self.group) == 1:
+            return np.zeros(len(centres), dtype=bool)
+        normals = []
+        for g in self.group[1:]:
+            for sign in (1.0, -1.0):
+                n = np.array([1.0, 0.0, 0.0, 0.0]) - sign * g
+                normals.append(n / np.linalg.norm(n))
+        normals = np.asarray(normals)
+        side = np.where(centres[:, :1] < 0, -centres, centres)
+        return (side @ normals.T).min(axis=1) >= np.sin(np.minimum(0.5 * theta, 0.5 * np.pi)) + 1e-12
 
     def distance(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Rotation angle between cell centres, minimised over the symmetry.
@@ -434,8 +468,9 @@ class RotationGrid:
         if len(self.group) == 1:
             dot = np.abs(np.einsum("nk,nk->n", a, b))
         else:
-            images = quat_multiply(b[:, None, :], self.group[None, :, :])  # (n, g, 4)
-            dot = np.abs(np.einsum("nk,ngk->ng", a, images)).max(axis=1)
+            # <a, b g> = Re(a conj(g) conj(b)) = Re(conj(b) a conj(g)) = <conj(b) a, g>: one product per pair
+            relative = quat_multiply(b * np.array([1.0, -1.0, -1.0, -1.0]), a)
+            dot = np.abs(relative @ self.group.T).max(axis=1)
         return 2.0 * np.arccos(np.clip(dot, -1.0, 1.0))
 
     def matrices(self, centres: np.ndarray) -> np.ndarray:

@@ -105,24 +105,16 @@ class Classification:
     uncertainty : (n,) float
         Largest half-range of a pair's distance bound over the cell, rotation included:
         ``(max - min) / 2 + m_i`` over the pairs that may still block.
-    pinched : (n,) bool
-        Some sphere is in reach of two obstacles whose distance gradients at its centre point are opposed
-        (cosine below ``-PINCH_COSINE``): the object may be squeezed through a passage there, where a proof needs
-        fine cells. Elsewhere (resting on a table, leaning on a finger) coarser cells lose nothing. This only
-        steers refinement.
     """
 
     status: np.ndarray
     masks: np.ndarray
     axis: np.ndarray
     uncertainty: np.ndarray
-    pinched: np.ndarray
 
 
 #: Split-axis code of a rotation split.
 ROTATION_AXIS = 3
-#: Two obstacles pinch a sphere when their distance gradients at it have a cosine below minus this.
-PINCH_COSINE = 0.5
 #: Preference for splitting the longer axis when splits reduce a pair's uncertainty equally (per unit length).
 TIE_BREAK = 1e-6
 
@@ -138,9 +130,9 @@ def _best_split(obstacle, lo: np.ndarray, hi: np.ndarray, move: np.ndarray, spre
         mid = 0.5 * (lo[:, a] + hi[:, a])
         total = np.zeros(len(lo))
         for part in (0, 1):
-            l, h = lo.copy(), hi.copy()
-            (h if part == 0 else l)[:, a] = mid
-            below, above = obstacle.bounds(l, h)
+            low, high = lo.copy(), hi.copy()
+            (high if part == 0 else low)[:, a] = mid
+            below, above = obstacle.bounds(low, high)
             total += 0.5 * (above - below) + move
         options[:, a] = 0.5 * total - TIE_BREAK * (hi[:, a] - lo[:, a])
     options[:, ROTATION_AXIS] = spread - 0.5 * move
@@ -194,14 +186,20 @@ class Classifier:
         result : Classification
         """
         parts = [
-            self._classify(lower[i : i + CLASSIFY_CHUNK], upper[i : i + CLASSIFY_CHUNK],
-                           rotations[i : i + CLASSIFY_CHUNK], theta[i : i + CLASSIFY_CHUNK], masks[i : i + CLASSIFY_CHUNK])
+            self._classify(
+                lower[i : i + CLASSIFY_CHUNK],
+                upper[i : i + CLASSIFY_CHUNK],
+                rotations[i : i + CLASSIFY_CHUNK],
+                theta[i : i + CLASSIFY_CHUNK],
+                masks[i : i + CLASSIFY_CHUNK],
+            )
             for i in range(0, len(lower), CLASSIFY_CHUNK)
         ]
         if not parts:
-            return Classification(np.zeros(0, np.int8), masks[:0], np.zeros(0, np.int8), np.zeros(0), np.zeros(0, bool))
-        return Classification(*(np.concatenate([getattr(p, name) for p in parts]) for name in
-                                ("status", "masks", "axis", "uncertainty", "pinched")))
+            return Classification(np.zeros(0, np.int8), masks[:0], np.zeros(0, np.int8), np.zeros(0))
+        return Classification(
+            *(np.concatenate([getattr(p, name) for p in parts]) for name in ("status", "masks", "axis", "uncertainty"))
+        )
 
     def _classify(self, lower, upper, rotations, theta, masks) -> Classification:
         c, rho = self.spheres.centres, self.spheres.radii
@@ -239,25 +237,7 @@ class Classifier:
             worst[owner] = spread[first]
             axis[owner] = _best_split(obstacle, lo[first], hi[first], move[first], spread[first])
         free = ~new_bits.any(axis=(1, 2))
-        status = np.where(blocked, CellStatus.BLOCKED, np.where(free, CellStatus.FREE, CellStatus.MIXED)).astype(np.int8)
+        status = np.where(blocked, CellStatus.BLOCKED, np.where(free, CellStatus.FREE, CellStatus.MIXED))
+        status = status.astype(np.int8)
         packed = np.packbits(new_bits, axis=2, bitorder="little").view(np.uint64)
-        pinched = self._pinched(new_bits[:, :, :m] & ~blocked[:, None, None], lower, upper, rotations)
-        return Classification(status, packed, axis, np.where(free | blocked, 0.0, worst), pinched)
-
-    def _pinched(self, bits: np.ndarray, lower, upper, rotations) -> np.ndarray:
-        """Cells where some sphere is in reach of two obstacles on opposite sides (see :class:`Classification`)."""
-        pinched = np.zeros(len(lower), dtype=bool)
-        cell, sphere = np.nonzero(bits.sum(axis=1) >= 2)
-        if len(cell) == 0:
-            return pinched
-        points = 0.5 * (lower[cell] + upper[cell]) + np.einsum("pij,pj->pi", rotations[cell], self.spheres.centres[sphere])
-        gradients = np.full((len(self.field), len(cell), 3), np.nan)
-        for k, obstacle in enumerate(self.field.obstacles):
-            active = bits[cell, k, sphere]
-            if active.any():
-                gradients[k, active] = obstacle.gradient(points[active])
-        for a in range(len(self.field)):
-            for b in range(a + 1, len(self.field)):
-                dot = np.einsum("pk,pk->p", gradients[a], gradients[b])
-                pinched[cell[dot < -PINCH_COSINE]] = True  # nan (an obstacle out of reach) compares False
-        return pinched
+        return Classification(status, packed, axis, np.where(free | blocked, 0.0, worst))

@@ -64,8 +64,67 @@ BATCH_MIN = 256
 #: Share of the pending cells a flood step processes (those nearest the far region first).
 BATCH_SHARE = 0.05
 
-_FIELDS = ("t_lo", "t_hi", "r_facet", "r_lo", "r_size", "r_centre", "theta", "status", "axis", "uncertainty",
-           "pinched", "masks", "child", "nchild", "visit", "via")
+_FIELDS = ("box", "rid", "status", "axis", "uncertainty", "target", "masks", "child", "nchild", "visit", "via")
+_ROTATION_FIELDS = ("facet", "lo", "size", "centre", "theta", "inner", "first", "count")
+
+
+class RotationTable:
+    """The rotation cells in use, each once: facet, integer box, centre, covering radius and children.
+
+    A product cell stores the index of its rotation cell; splitting a rotation cell for several boxes reuses one
+    set of children.
+
+    Parameters
+    ----------
+    grid : RotationGrid
+    """
+
+    def __init__(self, grid: RotationGrid):
+        self.grid = grid
+        d = max(grid.dims, 1)
+        capacity = 256
+        self.facet = np.zeros(capacity, dtype=np.int64)
+        self.lo = np.zeros((capacity, d), dtype=np.int64)
+        self.size = np.zeros(capacity, dtype=np.int64)
+        self.centre = np.zeros((capacity, {RotationKind.NONE: 1, RotationKind.S2: 3, RotationKind.SO3: 4}[grid.kind]))
+        self.theta = np.zeros(capacity)
+        self.inner = np.zeros(capacity, dtype=bool)
+        self.first = np.full(capacity, -1, dtype=np.int64)
+        self.count = np.zeros(capacity, dtype=np.int64)
+        self.n = 0
+
+    def add(self, facet: np.ndarray, lo: np.ndarray, size: np.ndarray) -> np.ndarray:
+        k = len(facet)
+        capacity = len(self.size)
+        if self.n + k > capacity:
+            while capacity < self.n + k:
+                capacity *= 2
+            for name in _ROTATION_FIELDS:
+                old = getattr(self, name)
+                new = np.full((capacity,) + old.shape[1:], -1 if name == "first" else 0, dtype=old.dtype)
+                new[: self.n] = old[: self.n]
+                setattr(self, name, new)
+        ids = np.arange(self.n, self.n + k)
+        d = self.grid.dims
+        self.facet[ids], self.lo[ids, :d], self.size[ids] = facet, lo[:, :d], size
+        if self.grid.kind is not RotationKind.NONE:
+            self.centre[ids], self.theta[ids] = self.grid.centres(facet, lo[:, :d], size)
+            self.inner[ids] = self.grid.inner(self.centre[ids], self.theta[ids])
+        self.n += k
+        return ids
+
+    def children(self, rids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """First child and count of each rotation cell (created on first use; possibly none in the domain)."""
+        fresh = np.unique(rids[self.first[rids] < 0])
+        if len(fresh):
+            d = self.grid.dims
+            parent, facet, lo, size = self.grid.children(self.facet[fresh], self.lo[fresh, :d], self.size[fresh])
+            new = self.add(facet, lo, size)
+            counts = np.bincount(parent, minlength=len(fresh))
+            offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
+            self.first[fresh] = (new[0] if len(new) else 0) + offsets
+            self.count[fresh] = counts
+        return self.first[rids], self.count[rids]
 
 
 class PassOutcome(enum.Enum):
@@ -93,8 +152,8 @@ class PassResult:
     steps : int
         Batches processed.
     time_s : float
-    escape_cell : int
-        The visited cell that reached the far region (-1 otherwise).
+    escapes : tuple of int
+        Visited cells that reached the far region (empty unless not proven).
     """
 
     outcome: PassOutcome
@@ -103,7 +162,7 @@ class PassResult:
     mixed_visited: int
     steps: int
     time_s: float
-    escape_cell: int = -1
+    escapes: tuple = ()
 
 
 class CellTree:
@@ -118,24 +177,27 @@ class CellTree:
     start_rotation : (3, 3) float
     """
 
-    def __init__(self, frame: TranslationFrame, grid: RotationGrid, classifier: Classifier, start_position, start_rotation):
+    def __init__(
+        self,
+        frame: TranslationFrame,
+        grid: RotationGrid,
+        classifier: Classifier,
+        start_position,
+        start_rotation,
+        target: float = np.inf,
+    ):
         self.frame, self.grid, self.classifier = frame, grid, classifier
         self.start_position = np.asarray(start_position, dtype=np.float64)
         self.start_facet, self.start_coords = grid.representative(np.asarray(start_rotation, dtype=np.float64))
-        d = max(grid.dims, 1)
         full = classifier.full_mask()
+        self.rotations = RotationTable(grid)
         capacity = INITIAL_CAPACITY
-        self.t_lo = np.zeros((capacity, 3), dtype=np.int64)
-        self.t_hi = np.zeros((capacity, 3), dtype=np.int64)
-        self.r_facet = np.zeros(capacity, dtype=np.int8)
-        self.r_lo = np.zeros((capacity, d), dtype=np.int64)
-        self.r_size = np.zeros(capacity, dtype=np.int64)
-        self.r_centre = np.zeros((capacity, 4))
-        self.theta = np.zeros(capacity)
+        self.box = np.zeros((capacity, 6), dtype=np.int64)
+        self.rid = np.zeros(capacity, dtype=np.int64)
         self.status = np.zeros(capacity, dtype=np.int8)
         self.axis = np.zeros(capacity, dtype=np.int8)
         self.uncertainty = np.zeros(capacity)
-        self.pinched = np.zeros(capacity, dtype=bool)
+        self.target = np.zeros(capacity)
         self.masks = np.zeros((capacity,) + full.shape, dtype=np.uint64)
         self.child = np.full(capacity, -1, dtype=np.int64)
         self.nchild = np.zeros(capacity, dtype=np.int8)
@@ -145,20 +207,21 @@ class CellTree:
         self.passes = 0
         facets = np.asarray(grid.root_facets(), dtype=np.int64)
         n = len(facets)
-        self.roots = self._add(
-            np.zeros((n, 3), dtype=np.int64),
-            np.full((n, 3), TRANSLATION_UNITS, dtype=np.int64),
-            facets,
-            np.zeros((n, d), dtype=np.int64),
-            np.full(n, ROTATION_UNITS, dtype=np.int64),
-            np.broadcast_to(full, (n,) + full.shape),
+        rids = self.rotations.add(
+            facets, np.zeros((n, max(grid.dims, 1)), dtype=np.int64), np.full(n, ROTATION_UNITS, dtype=np.int64)
         )
+        boxes = np.zeros((n, 6), dtype=np.int64)
+        boxes[:, 3:] = TRANSLATION_UNITS
+        self.roots = self._add(boxes, rids, np.broadcast_to(full, (n,) + full.shape))
+        self.target[self.roots] = target
 
     # -- storage ----------------------------------------------------------------------------------------------------
     @property
     def memory_bytes(self) -> int:
         """Bytes of the cell arrays in use."""
-        return self.size * sum(getattr(self, name)[:1].nbytes for name in _FIELDS)
+        cells = self.size * sum(getattr(self, name)[:1].nbytes for name in _FIELDS)
+        rotations = self.rotations.n * sum(getattr(self.rotations, name)[:1].nbytes for name in _ROTATION_FIELDS)
+        return cells + rotations
 
     def _grow(self, needed: int) -> None:
         capacity = len(self.status)
@@ -173,34 +236,34 @@ class CellTree:
             new[: self.size] = old[: self.size]
             setattr(self, name, new)
 
-    def _add(self, t_lo, t_hi, r_facet, r_lo, r_size, masks, r_centre=None, theta=None) -> np.ndarray:
-        n = len(t_lo)
+    def _add(self, boxes: np.ndarray, rids: np.ndarray, masks: np.ndarray) -> np.ndarray:
+        n = len(boxes)
         self._grow(self.size + n)
         ids = np.arange(self.size, self.size + n)
-        self.t_lo[ids], self.t_hi[ids], self.r_facet[ids] = t_lo, t_hi, r_facet
-        self.r_lo[ids], self.r_size[ids], self.masks[ids] = r_lo, r_size, masks
-        if r_centre is None:
-            d = self.grid.dims
-            centre, theta = self.grid.centres(np.asarray(r_facet, dtype=np.int64), np.asarray(r_lo)[:, :d], r_size)
-            r_centre = np.zeros((n, 4))
-            r_centre[:, : centre.shape[1]] = centre
-        self.r_centre[ids], self.theta[ids] = r_centre, theta
+        self.box[ids], self.rid[ids], self.masks[ids] = boxes, rids, masks
         self.status[ids] = CellStatus.UNKNOWN
         self.size += n
         return ids
 
     # -- geometry ---------------------------------------------------------------------------------------------------
     def boxes(self, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return self.frame.bounds(self.t_lo[ids], self.t_hi[ids])
+        box = self.box[ids]
+        return self.frame.bounds(box[:, :3], box[:, 3:])
 
     def _centres(self, ids: np.ndarray) -> np.ndarray:
-        k = {RotationKind.NONE: 0, RotationKind.S2: 3, RotationKind.SO3: 4}[self.grid.kind]
-        return self.r_centre[ids, :k]
+        return self.rotations.centre[self.rid[ids]]
+
+    def theta(self, ids: np.ndarray) -> np.ndarray:
+        return self.rotations.theta[self.rid[ids]]
+
+    def extents(self, ids: np.ndarray) -> np.ndarray:
+        box = self.box[ids]
+        return box[:, 3:] - box[:, :3]
 
     def slack(self, ids: np.ndarray) -> np.ndarray:
         """``h + 2 sin(θ/2) max|c_i|``: how far any inner sphere's centre moves within each cell."""
-        h = 0.5 * np.linalg.norm(self.t_hi[ids] - self.t_lo[ids], axis=1) * self.frame.unit
-        return h + chords(self.theta[ids]) * self.classifier.reach
+        h = 0.5 * np.linalg.norm(self.extents(ids), axis=1) * self.frame.unit
+        return h + chords(self.theta(ids)) * self.classifier.reach
 
     def classify(self, ids: np.ndarray) -> None:
         """Classify the cells of ``ids`` that are still unknown."""
@@ -209,10 +272,10 @@ class CellTree:
             return
         lower, upper = self.boxes(ids)
         result = self.classifier.classify(
-            lower, upper, self.grid.matrices(self._centres(ids)), self.theta[ids], self.masks[ids]
+            lower, upper, self.grid.matrices(self._centres(ids)), self.theta(ids), self.masks[ids]
         )
         self.status[ids], self.masks[ids] = result.status, result.masks
-        self.axis[ids], self.uncertainty[ids], self.pinched[ids] = result.axis, result.uncertainty, result.pinched
+        self.axis[ids], self.uncertainty[ids] = result.axis, result.uncertainty
 
     def reaches(self, ids: np.ndarray, centre: np.ndarray, radius: float) -> np.ndarray:
         """Whether boxes have a point at least ``radius`` from ``centre`` (may reach the far region)."""
@@ -221,25 +284,25 @@ class CellTree:
         return np.linalg.norm(far, axis=1) >= radius
 
     def contains_start(self, ids: np.ndarray) -> np.ndarray:
-        d = self.grid.dims
+        d, r, box, table = self.grid.dims, self.rid[ids], self.box[ids], self.rotations
         rotation = self.grid.contains(
-            self.r_facet[ids].astype(np.int64), self.r_lo[ids, :d], self.r_size[ids], self.start_facet, self.start_coords
+            table.facet[r], table.lo[r, :d], table.size[r], self.start_facet, self.start_coords
         )
-        return rotation & self.frame.contains(self.t_lo[ids], self.t_hi[ids], self.start_position)
+        return rotation & self.frame.contains(box[:, :3], box[:, 3:], self.start_position)
 
     # -- refinement -------------------------------------------------------------------------------------------------
     def splittable(self, ids: np.ndarray) -> np.ndarray:
-        can = (self.t_hi[ids] - self.t_lo[ids] > 1).any(axis=1)
+        can = (self.extents(ids) > 1).any(axis=1)
         if self.grid.kind is not RotationKind.NONE:
-            can |= self.r_size[ids] > 1
+            can |= self.rotations.size[self.rid[ids]] > 1
         return can
 
     def _split_axes(self, ids: np.ndarray) -> np.ndarray:
         """The classification's split axis, or the longest splittable one where that one cannot split."""
         axis = self.axis[ids].astype(np.int64)
-        extent = self.t_hi[ids] - self.t_lo[ids]
+        extent = self.extents(ids)
         rotates = self.grid.kind is not RotationKind.NONE
-        can_turn = (self.r_size[ids] > 1) if rotates else np.zeros(len(ids), dtype=bool)
+        can_turn = (self.rotations.size[self.rid[ids]] > 1) if rotates else np.zeros(len(ids), dtype=bool)
         stuck = np.where(axis == ROTATION_AXIS, ~can_turn, extent[np.arange(len(ids)), np.minimum(axis, 2)] <= 1)
         longest = extent.argmax(axis=1)
         fallback = np.where(extent[np.arange(len(ids)), longest] > 1, longest, ROTATION_AXIS)
@@ -254,30 +317,28 @@ class CellTree:
             if len(chosen) == 0:
                 continue
             moved = ids[chosen]
-            lo, hi = self.t_lo[moved], self.t_hi[moved]
-            mid = (lo[:, a] + hi[:, a]) // 2
-            lo2, hi2 = np.repeat(lo, 2, axis=0), np.repeat(hi, 2, axis=0)
-            hi2[0::2, a], lo2[1::2, a] = mid, mid
+            box = self.box[moved]
+            mid = (box[:, a] + box[:, 3 + a]) // 2
+            halves = np.repeat(box, 2, axis=0)
+            halves[0::2, 3 + a], halves[1::2, a] = mid, mid
             src = np.repeat(moved, 2)
-            new = self._add(lo2, hi2, self.r_facet[src], self.r_lo[src], self.r_size[src], self.masks[src],
-                            self.r_centre[src], self.theta[src])
+            new = self._add(halves, self.rid[src], self.masks[src])
             self.child[moved], self.nchild[moved] = new[0::2], 2
+            self.target[new] = self.target[src]
             kids.append(new)
             parents.append(np.repeat(chosen, 2))
         chosen = np.flatnonzero(axis == ROTATION_AXIS)
         if len(chosen):
             turned = ids[chosen]
-            d = self.grid.dims
-            parent, facets, lo, size = self.grid.children(
-                self.r_facet[turned].astype(np.int64), self.r_lo[turned, :d], self.r_size[turned]
-            )
+            first, counts = self.rotations.children(self.rid[turned])
+            total = int(counts.sum())
+            parent = np.repeat(np.arange(len(turned)), counts)
+            offsets = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
             src = turned[parent]
-            r_lo = np.zeros((len(parent), self.r_lo.shape[1]), dtype=np.int64)
-            r_lo[:, :d] = lo
-            new = self._add(self.t_lo[src], self.t_hi[src], facets, r_lo, size, self.masks[src])
-            counts = np.bincount(parent, minlength=len(turned))
-            first = np.concatenate([[0], np.cumsum(counts)[:-1]])
-            self.child[turned] = np.where(counts > 0, (new[0] if len(new) else 0) + first, -1)
+            new = self._add(self.box[src], np.repeat(first, counts) + offsets, self.masks[src])
+            self.target[new] = self.target[src]
+            starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+            self.child[turned] = np.where(counts > 0, (new[0] if len(new) else 0) + starts, -1)
             self.nchild[turned] = counts
             # a rotation cell with no child in the domain had no point of it: nothing is lost by dropping it
             self.status[turned[counts == 0]] = CellStatus.EXCLUDED
@@ -290,20 +351,24 @@ class CellTree:
     # -- adjacency --------------------------------------------------------------------------------------------------
     def touching(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Pairwise adjacency test (a superset of touching cells)."""
-        ok = ((self.t_lo[a] <= self.t_hi[b]) & (self.t_lo[b] <= self.t_hi[a])).all(axis=1)
+        box_a, box_b = self.box[a], self.box[b]
+        ok = ((box_a[:, :3] <= box_b[:, 3:]) & (box_b[:, :3] <= box_a[:, 3:])).all(axis=1)
         ok &= a != b
         ok &= self.status[b] != CellStatus.EXCLUDED
         if self.grid.kind is RotationKind.NONE or not ok.any():
             return ok
         idx = np.flatnonzero(ok)
-        ai, bi = a[idx], b[idx]
-        same = (self.r_facet[ai] == self.r_facet[bi]) & (self.r_size[ai] == self.r_size[bi])
-        same &= (self.r_lo[ai] == self.r_lo[bi]).all(axis=1)
-        test = idx[~same]
-        if len(test):
-            ok[test] = self.grid.adjacent(
-                self._centres(a[test]), self.theta[a[test]], self._centres(b[test]), self.theta[b[test]]
+        ra, rb = self.rid[a[idx]], self.rid[b[idx]]
+        test = ra != rb
+        if test.any():
+            # many boxes share few rotation cells: test each pair of rotation cells once
+            keys = ra[test] * self.rotations.n + rb[test]
+            unique, inverse = np.unique(keys, return_inverse=True)
+            ra, rb, table = unique // self.rotations.n, unique % self.rotations.n, self.rotations
+            adjacent = self.grid.adjacent(
+                table.centre[ra], table.theta[ra], table.centre[rb], table.theta[rb], table.inner[ra] & table.inner[rb]
             )
+            ok[idx[test]] = adjacent[inverse]
         return ok
 
     def _expand(self, q: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -343,22 +408,30 @@ class CellTree:
 
     # -- the flood --------------------------------------------------------------------------------------------------
     def flood(
-        self, min_slack: float, goal_centre, goal_radius: float, deadline: float, max_cells: int, loose: float = 1.0
+        self,
+        min_slack: float,
+        goal_centre,
+        goal_radius: float,
+        deadline: float,
+        max_cells: int,
+        max_escapes: int = 1,
     ) -> PassResult:
         """Flood the start's component, splitting mixed cells down to ``min_slack`` (see the module docstring).
 
         Parameters
         ----------
         min_slack : float
-            Mixed cells whose uncertainty is at most this count as free.
+            Mixed cells whose uncertainty is at most this, or at most their own target
+            (:meth:`focus`), count as free.
         goal_centre : (3,) float
         goal_radius : float
             The far region is ``|t - goal_centre| >= goal_radius``.
         deadline : float
             ``time.perf_counter()`` value at which to stop.
         max_cells : int
-        loose : float
-            Cells where no sphere is pinched between obstacles stop at ``loose * min_slack``.
+        max_escapes : int
+            The flood goes on past the far region until this many visited cells reach it (each is a leak to
+            refine along, :meth:`focus`).
 
         Returns
         -------
@@ -373,6 +446,8 @@ class CellTree:
         seeds = self.start_leaves()
         pool_cell, pool_from = seeds, np.full(len(seeds), -1, dtype=np.int64)
         visited = mixed = steps = 0
+        escapes: list[int] = []
+        stop_at = 0
         while len(pool_cell):
             if time.perf_counter() > deadline or self.size > max_cells:
                 return PassResult(PassOutcome.BUDGET, min_slack, visited, mixed, steps, time.perf_counter() - began)
@@ -384,7 +459,7 @@ class CellTree:
             status = self.status[cells]
             open_ = (status != CellStatus.BLOCKED) & (status != CellStatus.EXCLUDED)
             cells, seed, status = cells[open_], seed[open_], status[open_]
-            limit = np.where(self.pinched[cells], min_slack, loose * min_slack)
+            limit = np.maximum(self.target[cells], min_slack)
             split = (status == CellStatus.MIXED) & (self.uncertainty[cells] > limit) & self.splittable(cells)
             new_cell, new_from = [pool_cell], [pool_from]
 
@@ -423,10 +498,13 @@ class CellTree:
                 mixed += int((self.status[final] == CellStatus.MIXED).sum())
                 reached = self.reaches(final, goal_centre, goal_radius)
                 if reached.any():
-                    escape = int(final[np.flatnonzero(reached)[0]])
-                    return PassResult(
-                        PassOutcome.NOT_PROVEN, min_slack, visited, mixed, steps, time.perf_counter() - began, escape
-                    )
+                    if not escapes:
+                        # go on past the first leak for as many cells again, to find others to refine at once
+                        stop_at = 2 * visited
+                    escapes.extend(final[reached].tolist())
+                    final = final[~reached]  # the far region is reached: no need to go on from there
+                if escapes and (len(escapes) >= max_escapes or visited >= stop_at):
+                    break
                 q, leaf = self.neighbours(final)
                 keep = (self.visit[leaf] != mark) & (self.status[leaf] != CellStatus.BLOCKED)
                 q, leaf = q[keep], leaf[keep]
@@ -435,6 +513,10 @@ class CellTree:
                 new_cell.append(leaf)
                 new_from.append(q)
             pool_cell, pool_from = np.concatenate(new_cell), np.concatenate(new_from)
+        if escapes:
+            return PassResult(
+                PassOutcome.NOT_PROVEN, min_slack, visited, mixed, steps, time.perf_counter() - began, tuple(escapes)
+            )
         outcome = PassOutcome.PROVEN if visited else PassOutcome.START_BLOCKED
         return PassResult(outcome, min_slack, visited, mixed, steps, time.perf_counter() - began)
 
@@ -466,8 +548,14 @@ class CellTree:
         np.logical_or.at(seed, inverse[in_batch], pool_from[in_batch] < 0)
         taken_cell, taken_from = pool_cell[in_batch], pool_from[in_batch]
         sent = taken_from >= 0
-        return (unique[chosen], pool_cell[~in_batch], pool_from[~in_batch], taken_cell[sent], taken_from[sent],
-                seed[chosen])
+        return (
+            unique[chosen],
+            pool_cell[~in_batch],
+            pool_from[~in_batch],
+            taken_cell[sent],
+            taken_from[sent],
+            seed[chosen],
+        )
 
     # -- leaks no refinement closes -----------------------------------------------------------------------------------
     def free_leak(self, seeds: np.ndarray, goal_centre, goal_radius: float, deadline: float) -> bool:
@@ -502,6 +590,22 @@ class CellTree:
         """Free leaves the last flood visited."""
         ids = np.flatnonzero(self.visit[: self.size] == self.passes)
         return ids[self.status[ids] == CellStatus.FREE]
+
+    def focus(self, cells, min_slack: float, ratio: float = 2.0) -> int:
+        """Lower the targets of the refinable mixed cells on leaks and around them; returns how many.
+
+        A leak is the chain of cells the last flood went through from the start to one of ``cells``; its mixed
+        cells and the visited mixed cells touching them get the target ``max(min_slack, uncertainty / ratio)``, so
+        the next flood splits them (refinement guided by counterexamples).
+        """
+        chain = np.unique(np.concatenate([np.asarray(self.escape_chain(c), dtype=np.int64) for c in cells]))
+        _, ring = self.neighbours(chain)
+        around = np.unique(np.concatenate([chain, ring]))
+        around = around[(self.visit[around] == self.passes) & (self.child[around] < 0)]
+        refine = around[(self.status[around] == CellStatus.MIXED) & (self.uncertainty[around] > min_slack)]
+        refine = refine[self.splittable(refine)]
+        self.target[refine] = np.maximum(min_slack, np.minimum(self.target[refine], self.uncertainty[refine] / ratio))
+        return len(refine)
 
     def escape_chain(self, cell: int) -> list[int]:
         """The cells the flood went through from the start to ``cell`` (its witness of a leak)."""

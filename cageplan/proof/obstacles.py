@@ -172,9 +172,10 @@ class ObstacleBound:
             nearest = np.zeros(len(points), dtype=np.int64)
             best = np.full(len(points), np.inf)
             for start in range(0, len(k), 32):
-                d = np.linalg.norm(points[:, None, :] - k[None, start : start + 32], axis=2) - self.spheres.radii[
-                    None, start : start + 32
-                ]
+                d = (
+                    np.linalg.norm(points[:, None, :] - k[None, start : start + 32], axis=2)
+                    - self.spheres.radii[None, start : start + 32]
+                )
                 arg = d.argmin(axis=1)
                 better = d[np.arange(len(points)), arg] < best
                 best[better] = d[np.arange(len(points)), arg][better]
@@ -191,7 +192,8 @@ class ObstacleBound:
         elif self.kind == "sphere":
             local = x
         elif self.kind == "capsule":
-            local = x - np.column_stack([0 * x[:, 0], 0 * x[:, 0], np.clip(x[:, 2], -0.5 * p["height"], 0.5 * p["height"])])
+            axial = np.clip(x[:, 2], -0.5 * p["height"], 0.5 * p["height"])
+            local = x - np.column_stack([np.zeros(len(x)), np.zeros(len(x)), axial])
         else:  # cylinder
             rho = np.hypot(x[:, 0], x[:, 1])
             radial = x[:, :2] / np.maximum(rho, 1e-300)[:, None]

@@ -10,10 +10,20 @@ object eroded by the contact tolerance δ) with positive clearance leaves, so
 no certified escape exists. Otherwise the answer is "not proven", never
 "escapes".
 
-Passes refine the minimum cell size from coarse to ``min_cell``, halving it
-each time and keeping every classification and split of the earlier passes:
-a cage with room to spare is proven at a coarse size in a fraction of the
-time, and a pass that reaches the far region is cut short there.
+Refinement is guided by counterexamples: every cell starts with a coarse
+target; a flood that reaches the far region returns the chain of cells it
+went through, and the mixed cells on that chain and around it get half their
+uncertainty as their new target (never below ``min_cell``). The next flood
+splits them, reusing every classification and split so far. The proof stops
+when a flood closes (proven), when a leak runs through cells that can no
+longer be split (not proven), or when the budget is spent.
+
+Stages: any subset of the inner spheres gives a sound proof, and a ball
+``B(c, ρ)`` inside the object contains, at every orientation, the ball of
+radius ``ρ - |c|`` about the centre. The first stage uses that one central ball
+(the largest such) with no rotation cells at all: a cube among pins is then
+a three-dimensional problem. Only if it fails does the second stage use every
+inner sphere and the rotation grid of the object's symmetry.
 """
 
 from __future__ import annotations
@@ -29,24 +39,32 @@ from ..query import QuerySettings, check_start, resolve_tolerances
 from ..scene import Scene
 from ..tolerances import DEFAULT_TOLERANCES, Tolerances
 from ..world import CollisionWorld
-from .cells import RotationKind, TranslationFrame, rotation_grid_for
+from .cells import RotationGrid, RotationKind, TranslationFrame, rotation_grid_for
 from .classify import Classifier
 from .flood import CellTree, PassOutcome, PassResult
 from .obstacles import ObstacleField
-from .spheres import DEFAULT_MAX_SPHERES, inner_spheres
+from .spheres import DEFAULT_MAX_SPHERES, InnerSpheres, inner_spheres
 
 log = logging.getLogger(__name__)
 
-#: Default minimum cell slack, as a fraction of the object radius L.
+#: Default minimum cell size (uncertainty of a pair's distance over a cell), as a fraction of the object radius L.
 DEFAULT_MIN_CELL = 0.01
-#: Default ratio of the minimum slack away from pinches to the one at pinches.
-DEFAULT_LOOSE = 4.0
-#: The first pass's minimum slack, as a fraction of L (never below ``min_cell``).
-COARSE_CELL = 0.25
+#: Every cell's initial target, as a fraction of L (never below ``min_cell``).
+COARSE_CELL = 0.125
+#: Default number of floods refined along leaks per level of targets.
+DEFAULT_LEAK_FLOODS = 1
+#: Default number of leaks refined after each flood.
+DEFAULT_LEAKS_PER_PASS = 1
+#: A central ball smaller than this fraction of L is not worth a stage of its own.
+CENTRAL_BALL_FRACTION = 0.25
+#: Share of the remaining budget the central-ball stage may use when a full stage follows.
+CENTRAL_STAGE_SHARE = 0.3
+#: Floods between two searches for a leak of free cells that no refinement can close.
+LEAK_CHECK_EVERY = 8
 #: Free cells near the start tried as the entry of a leak that no refinement can close.
 LEAK_SEEDS = 4
 #: Conservative-advancement steps allowed for the motion from the start into such a cell.
-LEAK_CERTIFY_STEPS = 2_000
+LEAK_CERTIFY_STEPS = 500
 #: The root box's half-width exceeds the far sphere's radius by this fraction, so the box contains the sphere.
 ROOT_MARGIN = 1e-6
 
@@ -67,22 +85,27 @@ class ProofSettings:
     Attributes
     ----------
     min_cell : float or None
-        Smallest slack ``h + 2 sin(θ/2) max|c_i|`` of a cell that is still split; mixed cells at or below it count
-        as free. ``None``: :data:`DEFAULT_MIN_CELL` times the object radius.
+        Smallest uncertainty of a mixed cell that is still split (for every inner sphere and obstacle in reach,
+        half the range of the distance bound over the cell plus the rotation term ``2 sin(θ/2) |c_i|``); mixed
+        cells at or below it count as free. ``None``: :data:`DEFAULT_MIN_CELL` times the object radius.
     budget_s : float
         Wall-time budget.
     max_cells : int
-        Cell budget (memory: about :data:`~cageplan.proof.flood.CELL_BYTES` bytes per cell).
+        Cell budget (memory: :attr:`ProofResult.memory_bytes` reports the use).
     contact : float or None
         Contact tolerance δ; ``None`` for the escape query's default.
     max_spheres : int
         Inner spheres of the object.
     coarse_cell : float or None
-        The first pass's minimum slack (``None``: :data:`COARSE_CELL` times the object radius).
-    loose : float
-        Mixed cells where no inner sphere is pinched between two obstacles
-        (:attr:`~cageplan.proof.classify.Classification.pinched`) stop at ``loose`` times the minimum slack:
-        a passage narrower than the object is where a proof needs fine cells.
+        Every cell's initial target (``None``: :data:`COARSE_CELL` times the object radius).
+    leaks_per_pass : int
+        A flood that reaches the far region goes on until this many cells reach it (or it has visited twice the
+        cells it had at the first); the cells along all those leaks are refined before the next flood.
+    leak_floods : int
+        Floods refined along their leaks at each level of targets before every target is halved (the last level,
+        ``min_cell``, goes on until the proof is decided).
+    central_ball : bool
+        Try the rotation-free central ball first (see the module docstring).
     """
 
     min_cell: float | None = None
@@ -91,7 +114,9 @@ class ProofSettings:
     contact: float | None = None
     max_spheres: int = DEFAULT_MAX_SPHERES
     coarse_cell: float | None = None
-    loose: float = DEFAULT_LOOSE
+    leaks_per_pass: int = DEFAULT_LEAKS_PER_PASS
+    leak_floods: int = DEFAULT_LEAK_FLOODS
+    central_ball: bool = True
 
 
 @dataclass(frozen=True)
@@ -102,25 +127,28 @@ class ProofResult:
     ----------
     outcome : ProofOutcome
     slack : float
-        The last pass's minimum slack: every mixed cell counted as free moves no inner sphere's centre farther than
-        this (``h + 2 sin(θ/2) max|c_i|``, at most ``h + θ L``).
+        The minimum cell size used: every mixed cell counted as free had an uncertainty at most this (the
+        ``h + θ L`` of the issue bounds it from above for a cube-shaped cell).
     cells : int
-        Cells created.
+        Cells created (all stages).
     visited : int
-        Cells in the start's component at the end.
+        Cells in the start's component in the last flood.
     mixed_visited : int
         Of them, mixed cells counted as free.
     passes : int
+        Floods (all stages).
     time_s : float
     memory_bytes : int
-        Memory of the cell arrays.
+        Memory of the cell arrays of the largest stage.
     spheres : int
-        Inner spheres of the object.
+        Inner spheres of the stage that decided (1 for the central ball).
     rotation : str
-        The rotation space: ``none``, ``s2`` or ``so3``.
+        The rotation space of that stage: ``none``, ``s2`` or ``so3``.
     symmetry : int
-        Order of the symmetry quotiented out.
+        Order of the symmetry it quotients out.
     contact_tolerance : float
+    stage : str
+        ``central`` (the rotation-free central ball) or ``full``.
     message : str
     history : tuple of PassResult
     """
@@ -137,6 +165,7 @@ class ProofResult:
     rotation: str = ""
     symmetry: int = 1
     contact_tolerance: float = 0.0
+    stage: str = ""
     message: str = ""
     history: tuple = ()
 
@@ -151,8 +180,27 @@ def far_region(scene: Scene, tolerances: Tolerances = DEFAULT_TOLERANCES) -> tup
     return center, effector_radius + scene.object_radius * (1.0 + tolerances.goal_margin)
 
 
+def central_ball(spheres: InnerSpheres) -> InnerSpheres:
+    """The largest ball about the object's centre that the inner spheres contain at every orientation.
+
+    ``B(c, ρ)`` contains ``B(0, ρ - |c|)``, which turns with the object onto itself.
+    """
+    radius = float((spheres.radii - np.linalg.norm(spheres.centres, axis=1)).max())
+    return InnerSpheres(np.zeros((1, 3)), np.array([radius]))
+
+
+@dataclass(frozen=True)
+class _Stage:
+    """One proof attempt's outcome."""
+
+    outcome: ProofOutcome
+    tree: CellTree
+    history: tuple
+    leaked: bool
+
+
 def _leaks_for_good(tree, world, start, center, radius, deadline, resolved, L, tries: int = LEAK_SEEDS) -> bool:
-    """Whether no finer pass can prove the cage: a certified straight motion from the start enters a free leaf
+    """Whether no refinement can prove the cage: a certified straight motion from the start enters a free leaf
     from which free leaves alone reach the far region.
 
     The motion's poses are valid, so every later flood visits the cells along it (the argument of
@@ -179,14 +227,51 @@ def _leaks_for_good(tree, world, start, center, radius, deadline, resolved, L, t
     return False
 
 
-def slack_schedule(coarse: float, finest: float) -> list[float]:
-    """Minimum slacks of the passes: ``coarse`` halved until ``finest`` (which ends the list)."""
+def target_schedule(coarse: float, finest: float) -> list[float]:
+    """Global targets of the levels: ``coarse`` halved until ``finest`` (which ends the list)."""
     levels = []
     value = max(coarse, finest)
     while value > finest * (1.0 + 1e-12):
         levels.append(value)
         value *= 0.5
     return levels + [finest]
+
+
+def _attempt(tree: CellTree, settings: ProofSettings, finest: float, goal, deadline: float, leak_check) -> _Stage:
+    """Flood, refining along leaks for a few floods per level of a coarse-to-fine schedule of targets, until the
+    cage is proven, a leak is final, or the budget is spent."""
+    center, radius = goal
+    history: list[PassResult] = []
+    levels = target_schedule(float(tree.target[tree.roots].max()), finest)
+    for level, target in enumerate(levels):
+        np.minimum(tree.target[: tree.size], target, out=tree.target[: tree.size])
+        for _ in range(settings.leak_floods if level < len(levels) - 1 else 1 << 30):
+            result = tree.flood(
+                finest, center, radius, deadline, settings.max_cells, max_escapes=settings.leaks_per_pass
+            )
+            history.append(result)
+            log.debug(
+                "proof flood %d (target %.3g): %s, %d cells, %d visited (%d mixed), %.2f s",
+                len(history),
+                target,
+                result.outcome.value,
+                tree.size,
+                result.visited,
+                result.mixed_visited,
+                result.time_s,
+            )
+            if result.outcome is PassOutcome.PROVEN:
+                return _Stage(ProofOutcome.PROVEN, tree, tuple(history), False)
+            if result.outcome is PassOutcome.BUDGET:
+                return _Stage(ProofOutcome.BUDGET_EXHAUSTED, tree, tuple(history), False)
+            if result.outcome is PassOutcome.START_BLOCKED:
+                return _Stage(ProofOutcome.INVALID_START, tree, tuple(history), False)
+            if tree.focus(result.escapes, finest) == 0:
+                # the leak runs through cells no flood will split: every later flood finds it again
+                return _Stage(ProofOutcome.NOT_PROVEN, tree, tuple(history), False)
+            if len(history) % LEAK_CHECK_EVERY == 0 and leak_check(tree, deadline):
+                return _Stage(ProofOutcome.NOT_PROVEN, tree, tuple(history), True)
+    return _Stage(ProofOutcome.NOT_PROVEN, tree, tuple(history), False)
 
 
 def prove_cage(
@@ -214,78 +299,89 @@ def prove_cage(
     world = CollisionWorld(scene, contact=contact, margin=resolved["margin"])
     start = check_start(world, scene.object.name)
     grid = rotation_grid_for(scene.object.shape)
-    common = dict(rotation=grid.kind.value, symmetry=grid.order, contact_tolerance=contact)
+    finest = settings.min_cell if settings.min_cell is not None else DEFAULT_MIN_CELL * L
+    common = dict(contact_tolerance=contact, slack=finest)
     if not start.ok:
         return ProofResult(
-            ProofOutcome.INVALID_START, float("nan"), 0, 0, 0, 0, time.perf_counter() - began, message=start.message,
-            **common
+            ProofOutcome.INVALID_START,
+            cells=0,
+            visited=0,
+            mixed_visited=0,
+            passes=0,
+            time_s=time.perf_counter() - began,
+            message=start.message,
+            rotation=grid.kind.value,
+            **common,
         )
     center, radius = far_region(scene, tolerances)
-    position = scene.object.pose[:3, 3]
+    position, rotation = scene.object.pose[:3, 3], scene.object.pose[:3, :3]
     if np.linalg.norm(position - center) >= radius:
         return ProofResult(
-            ProofOutcome.NOT_PROVEN, 0.0, 0, 0, 0, 0, time.perf_counter() - began,
-            message="the start already lies in the far region", **common
+            ProofOutcome.NOT_PROVEN,
+            cells=0,
+            visited=0,
+            mixed_visited=0,
+            passes=0,
+            time_s=time.perf_counter() - began,
+            message="the start already lies in the far region",
+            rotation=grid.kind.value,
+            **common,
         )
     spheres = inner_spheres(scene.object.shape.offset(-contact), max_spheres=settings.max_spheres)
-    classifier = Classifier(spheres, ObstacleField.from_scene(scene))
+    field = ObstacleField.from_scene(scene)
     frame = TranslationFrame(np.asarray(center, dtype=np.float64), radius * (1.0 + ROOT_MARGIN))
-    tree = CellTree(frame, grid, classifier, position, scene.object.pose[:3, :3])
-    finest = settings.min_cell if settings.min_cell is not None else DEFAULT_MIN_CELL * L
-    coarse = settings.coarse_cell if settings.coarse_cell is not None else COARSE_CELL * L
-    history: list[PassResult] = []
-    outcome = ProofOutcome.NOT_PROVEN
-    leaked = False
-    for min_slack in slack_schedule(coarse, finest):
-        result = tree.flood(min_slack, center, radius, deadline, settings.max_cells, settings.loose)
-        history.append(result)
-        log.info(
-            "proof pass at slack %.3g: %s, %d cells, %d visited (%d mixed), %.2f s",
-            min_slack, result.outcome.value, tree.size, result.visited, result.mixed_visited, result.time_s,
-        )
-        if result.outcome is PassOutcome.PROVEN:
-            outcome = ProofOutcome.PROVEN
+    coarse = max(settings.coarse_cell if settings.coarse_cell is not None else COARSE_CELL * L, finest)
+
+    def leak_check(tree, stage_deadline):
+        return _leaks_for_good(tree, world, start, center, radius, stage_deadline, resolved, L)
+
+    stages = []
+    ball = central_ball(spheres)
+    if settings.central_ball and grid.kind is not RotationKind.NONE and ball.radii[0] >= CENTRAL_BALL_FRACTION * L:
+        stages.append(("central", ball, RotationGrid(RotationKind.NONE), CENTRAL_STAGE_SHARE))
+    stages.append(("full", spheres, grid, 1.0))
+    cells = passes = memory = 0
+    for name, used, stage_grid, share in stages:
+        now = time.perf_counter()
+        stage_deadline = now + share * max(0.0, deadline - now)
+        tree = CellTree(frame, stage_grid, Classifier(used, field), position, rotation, target=coarse)
+        stage = _attempt(tree, settings, finest, (center, radius), stage_deadline, leak_check)
+        cells, passes, memory = cells + tree.size, passes + len(stage.history), max(memory, tree.memory_bytes)
+        log.info("proof stage %s: %s, %d cells, %d floods", name, stage.outcome.value, tree.size, len(stage.history))
+        if stage.outcome in (ProofOutcome.PROVEN, ProofOutcome.INVALID_START):
             break
-        if result.outcome is PassOutcome.BUDGET:
-            outcome = ProofOutcome.BUDGET_EXHAUSTED
-            break
-        if result.outcome is PassOutcome.START_BLOCKED:
-            outcome = ProofOutcome.INVALID_START
-            break
-        if min_slack > finest and _leaks_for_good(tree, world, start, center, radius, deadline, resolved, L):
-            log.info("free cells alone reach the far region: no finer pass can prove the cage")
-            leaked = True
-            break
-    last = history[-1]
-    elapsed = time.perf_counter() - began
-    if outcome is ProofOutcome.PROVEN:
-        message = f"proven: the start's component ({last.visited} cells) never reaches the far region"
-    elif outcome is ProofOutcome.BUDGET_EXHAUSTED:
-        limit = "time" if time.perf_counter() > deadline else "cells"
-        message = f"budget exhausted ({limit}: {settings.budget_s:g} s, {settings.max_cells} cells) at slack {last.min_slack:.3g}"
-    elif outcome is ProofOutcome.INVALID_START:
+    last = stage.history[-1]
+    timed_out = time.perf_counter() > deadline
+    if stage.outcome is ProofOutcome.PROVEN:
+        message = f"proven ({name} stage): the start's component ({last.visited} cells) never reaches the far region"
+    elif stage.outcome is ProofOutcome.BUDGET_EXHAUSTED:
+        limit = "time" if timed_out else "cells"
+        message = f"budget exhausted ({limit}: {settings.budget_s:g} s, {settings.max_cells} cells)"
+    elif stage.outcome is ProofOutcome.INVALID_START:
         message = "the cell holding the start is blocked: the start pose collides"
-    elif leaked:
-        message = (
-            f"not proven: at slack {last.min_slack:.3g} free cells alone join the start to the far region, "
-            "so no finer cells can prove the cage"
-        )
+    elif stage.leaked:
+        message = "not proven: free cells alone join the start to the far region, so no refinement can prove the cage"
     else:
-        message = f"not proven: at slack {last.min_slack:.3g} the start's component reaches the far region"
+        message = (
+            "not proven: a leak to the far region runs through cells no refinement will split "
+            f"(free, or mixed at the minimum size {finest:.3g})"
+        )
     return ProofResult(
-        outcome,
-        last.min_slack,
-        tree.size,
-        last.visited,
-        last.mixed_visited,
-        len(history),
-        elapsed,
-        memory_bytes=tree.memory_bytes,
-        spheres=len(spheres),
+        stage.outcome,
+        cells=cells,
+        visited=last.visited,
+        mixed_visited=last.mixed_visited,
+        passes=passes,
+        time_s=time.perf_counter() - began,
+        memory_bytes=memory,
+        spheres=len(stage.tree.classifier.spheres),
+        rotation=stage.tree.grid.kind.value,
+        symmetry=stage.tree.grid.order,
+        stage=name,
         message=message,
-        history=tuple(history),
+        history=stage.history,
         **common,
     )
 
 
-__all__ = ["ProofOutcome", "ProofResult", "ProofSettings", "RotationKind", "far_region", "prove_cage"]
+__all__ = ["ProofOutcome", "ProofResult", "ProofSettings", "central_ball", "far_region", "prove_cage"]

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import GeometryError
+from ..geometry.shapes import TORUS_SECTIONS
 
 log = logging.getLogger(__name__)
 
@@ -40,8 +41,12 @@ DEFAULT_SPACING = 0.5
 MIN_RADIUS_FRACTION = 0.1
 #: Grid points per side of the bounding box when packing.
 GRID_POINTS = 48
-#: Points sampled on a torus's centre circle to bound the distance to its mesh at every spin.
-TORUS_CIRCLE_SAMPLES = 4096
+#: Points sampled on one period of a torus's centre circle to bound the distance to its mesh at every spin.
+TORUS_PERIOD_SAMPLES = 65
+#: Relative allowance for the rounding of the tessellation's coordinates (its periodicity is exact up to it).
+ROUNDING = 1e-12
+#: Point-triangle pairs measured per batch when verifying balls on a mesh.
+MESH_PAIRS = 1 << 20
 #: Pattern-search halvings of the step when pushing a centre uphill.
 UPHILL_HALVINGS = 8
 
@@ -221,12 +226,23 @@ def _primitive_packing(shape, count: int, spacing: float) -> InnerSpheres:
     return _dedupe(InnerSpheres(centres[keep], radii[keep]), 1e-9 * deepest)
 
 
-def _mesh_distances(mesh, centres: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Exact distance from each point to the mesh's triangles, and whether the mesh contains it."""
-    import trimesh
+def _mesh_distances(mesh, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Exact distance from each point to the mesh's triangles, and whether the mesh contains it.
 
-    _, distance, _ = trimesh.proximity.closest_point(mesh, centres)
-    return np.asarray(distance, dtype=np.float64), np.asarray(mesh.contains(centres), dtype=bool)
+    Every triangle is measured: ``trimesh.proximity.closest_point`` prunes candidates by bounding boxes and was
+    seen to miss the nearest triangle (0.2 µm too far on the hex nut), which would put a ball partly outside.
+    """
+    from trimesh.triangles import closest_point
+
+    triangles = np.asarray(mesh.triangles, dtype=np.float64)
+    distance = np.empty(len(points))
+    chunk = max(1, MESH_PAIRS // len(triangles))
+    for start in range(0, len(points), chunk):
+        part = points[start : start + chunk]
+        nearest = closest_point(np.tile(triangles, (len(part), 1, 1)), np.repeat(part, len(triangles), axis=0))
+        gaps = np.linalg.norm(nearest - np.repeat(part, len(triangles), axis=0), axis=1)
+        distance[start : start + chunk] = gaps.reshape(len(part), len(triangles)).min(axis=1)
+    return distance, np.asarray(mesh.contains(points), dtype=bool)
 
 
 def _verified(mesh, centres: np.ndarray, radii: np.ndarray) -> InnerSpheres:
@@ -240,18 +256,19 @@ def _torus_packing(shape, count: int) -> InnerSpheres:
     """Balls on the tube's centre circle, inside the tessellated torus at *every* spin about its axis.
 
     An axially symmetric object is modelled by its axis alone (:mod:`cageplan.proof.cells`), so a ball must be
-    inside the mesh turned by any angle about z: its centre's distance to the mesh is taken as the minimum over
-    the whole centre circle, sampled every ``s`` along it, less ``s / 2`` (the distance is 1-Lipschitz).
+    inside the mesh turned by any angle about z: its radius is the smallest distance from the centre circle to the
+    mesh. The tessellation repeats every ``2π / m`` about z (``m`` sections), so one period of the circle is
+    sampled every ``s``; the distance is 1-Lipschitz, so the minimum is at least the sampled one less ``s / 2``.
     """
-    major = shape.param("major_radius")
+    major, sections = shape.param("major_radius"), TORUS_SECTIONS[0]
     mesh = shape.to_trimesh()
-    samples = TORUS_CIRCLE_SAMPLES
-    around = 2.0 * np.pi * np.arange(samples) / samples
-    circle = np.column_stack([major * np.cos(around), major * np.sin(around), np.zeros(samples)])
+    around = (2.0 * np.pi / sections) * np.linspace(0.0, 1.0, TORUS_PERIOD_SAMPLES)
+    circle = np.column_stack([major * np.cos(around), major * np.sin(around), np.zeros(len(around))])
     distance, inside = _mesh_distances(mesh, circle)
     if not inside.all():
         raise GeometryError(f"torus {shape.source!r}: its mesh does not contain the tube's centre circle")
-    radius = min(float(distance.min()) - np.pi * major / samples, shape.param("minor_radius"))
+    spacing = 2.0 * major * np.sin(np.pi / sections / (TORUS_PERIOD_SAMPLES - 1))
+    radius = min(float(distance.min()) - 0.5 * spacing - ROUNDING * major, shape.param("minor_radius"))
     angles = 2.0 * np.pi * (np.arange(count) + 0.5) / count
     centres = np.column_stack([major * np.cos(angles), major * np.sin(angles), np.zeros(count)])
     return InnerSpheres(centres, np.full(count, radius))
@@ -270,7 +287,7 @@ def _mesh_packing(shape, count: int, spacing: float) -> InnerSpheres:
     voxels = mesh.voxelized(pitch).fill()
     inside = np.asarray(voxels.matrix, dtype=bool)
     # distance (in voxels) to the nearest voxel outside: an estimate of the depth, verified on the mesh below
-    depth = (ndimage.distance_transform_edt(np.pad(inside, 1)) [1:-1, 1:-1, 1:-1] - 1.0) * pitch
+    depth = (ndimage.distance_transform_edt(np.pad(inside, 1))[1:-1, 1:-1, 1:-1] - 1.0) * pitch
     index = np.argwhere(inside)
     points = np.asarray(voxels.indices_to_points(index), dtype=np.float64)
     values = depth[inside]
@@ -313,5 +330,6 @@ def inner_spheres(shape, max_spheres: int = DEFAULT_MAX_SPHERES, spacing: float 
         spheres = _primitive_packing(shape, max_spheres, spacing)
     if len(spheres) == 0:
         raise GeometryError(f"no inner sphere fits in {shape.source!r}")
-    log.debug("%d inner spheres in %s, radii %.3g..%.3g", len(spheres), shape.source, spheres.radii.min(), spheres.radii.max())
+    radii = spheres.radii
+    log.debug("%d inner spheres in %s, radii %.3g..%.3g", len(spheres), shape.source, radii.min(), radii.max())
     return spheres

@@ -1,0 +1,1 @@
+"""Generated test data (code, never committed binaries)."""
