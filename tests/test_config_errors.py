@@ -66,7 +66,8 @@ def test_unknown_key_with_did_you_mean(write_config, capsys, tmp_path):
 def test_unknown_key_without_close_match_lists_the_keys(write_config):
     problems = problems_of(PINS.replace("units: m", "units: m\ncolour: red"), write_config)
     assert problems == [
-        "colour: unknown key; expected one of: units, display_units, planner, tolerances, definitions, objects, cages"
+        "colour: unknown key; expected one of: units, display_units, planner, tolerances, proof, definitions, objects, "
+        "cages"
     ]
 
 

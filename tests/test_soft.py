@@ -105,5 +105,6 @@ def test_verify_prints_grasp_max_for_soft_cages(write_config, tmp_path, capsys):
     assert main(["verify", str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[0] == "lengths in mm"
-    assert lines[1].split() == ["cage", "object", "caged_max", "escape_min", "queries", "grasp_max"]
-    assert lines[2].split() == ["soft-sleeved-pins", "ball", "28.00", "38.00", "3", "26.00"]
+    # a sphere: its caged separations are proven (proof: auto), which the table shows first
+    assert lines[1].split() == ["cage", "object", "proven", "caged_max", "escape_min", "queries", "grasp_max"]
+    assert lines[2].split() == ["soft-sleeved-pins", "ball", "28.00", "28.00", "38.00", "3", "26.00"]
