@@ -49,8 +49,11 @@ over-approximation.
 
 Mixed
 -----
-Anything else. Subdivided until its slack ``h + 2 sin(θ/2) max|c_i|`` is below
-the minimum size; then it counts as free.
+Anything else. Split (:class:`Classification` says where: the axis or the
+rotation split that most reduces the uncertainty of the sphere-obstacle pair
+of largest uncertainty) until its uncertainty, the largest half-range of a
+pair's distance bound over the cell plus its rotation term, is below the
+cell's target; at the minimum size it counts as free.
 """
 
 from __future__ import annotations

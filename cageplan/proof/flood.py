@@ -53,7 +53,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .cells import ROTATION_UNITS, TRANSLATION_UNITS, RotationGrid, RotationKind, TranslationFrame
-from .classify import ROTATION_AXIS, CellStatus, Classifier, chords
+from .classify import ROTATION_AXIS, CellStatus, Classifier
 
 log = logging.getLogger(__name__)
 
@@ -259,11 +259,6 @@ class CellTree:
     def extents(self, ids: np.ndarray) -> np.ndarray:
         box = self.box[ids]
         return box[:, 3:] - box[:, :3]
-
-    def slack(self, ids: np.ndarray) -> np.ndarray:
-        """``h + 2 sin(θ/2) max|c_i|``: how far any inner sphere's centre moves within each cell."""
-        h = 0.5 * np.linalg.norm(self.extents(ids), axis=1) * self.frame.unit
-        return h + chords(self.theta(ids)) * self.classifier.reach
 
     def classify(self, ids: np.ndarray) -> None:
         """Classify the cells of ``ids`` that are still unknown."""

@@ -57,11 +57,6 @@ EXACT_KINDS = ("box", "sphere", "cylinder", "capsule")
 OBSTACLE_SPHERES = 128
 
 
-def _unit(vectors: np.ndarray) -> np.ndarray:
-    norm = np.linalg.norm(vectors, axis=1, keepdims=True)
-    return np.where(norm > 1e-300, vectors / np.maximum(norm, 1e-300), 0.0)
-
-
 def _interval_gap(a: np.ndarray, b: np.ndarray, half) -> tuple[np.ndarray, np.ndarray]:
     """Smallest and largest of ``max(0, |x| - half)`` over ``x in [a, b]`` (per component)."""
     low = np.maximum(np.maximum(a - half, -half - b), 0.0)
@@ -154,56 +149,6 @@ class ObstacleBound:
             )
         return np.maximum(np.hypot(rho_low, z_low) - r, 0.0), np.maximum(np.hypot(rho_high, z_high) - r, 0.0)  # capsule
 
-    def gradient(self, points: np.ndarray) -> np.ndarray:
-        """Unit directions in which the signed distance to the obstacle grows fastest at ``points``.
-
-        Only steers refinement (which translation axis to split), so an approximate direction is enough.
-
-        Parameters
-        ----------
-        points : (k, 3) float
-
-        Returns
-        -------
-        directions : (k, 3) float
-        """
-        if self.spheres is not None:
-            k = self.spheres.centres
-            nearest = np.zeros(len(points), dtype=np.int64)
-            best = np.full(len(points), np.inf)
-            for start in range(0, len(k), 32):
-                d = (
-                    np.linalg.norm(points[:, None, :] - k[None, start : start + 32], axis=2)
-                    - self.spheres.radii[None, start : start + 32]
-                )
-                arg = d.argmin(axis=1)
-                better = d[np.arange(len(points)), arg] < best
-                best[better] = d[np.arange(len(points)), arg][better]
-                nearest[better] = start + arg[better]
-            return _unit(points - k[nearest])
-        x = (points - self.position) @ self.rotation
-        p = self.params
-        if self.kind == "box":
-            q = np.abs(x) - 0.5 * np.asarray(p["extents"])
-            outside = np.maximum(q, 0.0)
-            inside = np.zeros_like(q)
-            inside[np.arange(len(q)), q.argmax(axis=1)] = 1.0
-            local = np.sign(x) * np.where((q > 0).any(axis=1)[:, None], outside, inside)
-        elif self.kind == "sphere":
-            local = x
-        elif self.kind == "capsule":
-            axial = np.clip(x[:, 2], -0.5 * p["height"], 0.5 * p["height"])
-            local = x - np.column_stack([np.zeros(len(x)), np.zeros(len(x)), axial])
-        else:  # cylinder
-            rho = np.hypot(x[:, 0], x[:, 1])
-            radial = x[:, :2] / np.maximum(rho, 1e-300)[:, None]
-            q_r, q_z = rho - p["radius"], np.abs(x[:, 2]) - 0.5 * p["height"]
-            outside = (q_r > 0) | (q_z > 0)
-            w_r = np.where(outside, np.maximum(q_r, 0.0), (q_r >= q_z).astype(np.float64))
-            w_z = np.where(outside, np.maximum(q_z, 0.0), (q_z > q_r).astype(np.float64))
-            local = np.column_stack([radial * w_r[:, None], np.sign(x[:, 2]) * w_z])
-        return _unit(local @ self.rotation.T)
-
     def _sphere_bounds(self, lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         centre = 0.5 * (lower + upper)
         half = 0.5 * (upper - lower)
@@ -233,7 +178,20 @@ class ObstacleField:
 
     @classmethod
     def from_scene(cls, scene) -> "ObstacleField":
-        return cls(tuple(ObstacleBound.from_body(body) for body in scene.obstacles))
+        """Bounds of every obstacle of ``scene``.
+
+        An obstacle that holds no inner sphere (an open mesh) is left out, with a warning: fewer obstacles mean
+        a larger free space, so the proof stays sound and merely loses what that body would have blocked.
+        """
+        from ..errors import GeometryError
+
+        bounds = []
+        for body in scene.obstacles:
+            try:
+                bounds.append(ObstacleBound.from_body(body))
+            except GeometryError as error:
+                log.warning("proof: obstacle %r left out (%s)", body.name, error)
+        return cls(tuple(bounds))
 
     def __len__(self) -> int:
         return len(self.obstacles)

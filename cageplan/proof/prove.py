@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import GeometryError
 from ..query import QuerySettings, check_start, resolve_tolerances
 from ..scene import Scene
 from ..tolerances import DEFAULT_TOLERANCES, Tolerances
@@ -327,7 +328,20 @@ def prove_cage(
             rotation=grid.kind.value,
             **common,
         )
-    spheres = inner_spheres(scene.object.shape.offset(-contact), max_spheres=settings.max_spheres)
+    try:
+        spheres = inner_spheres(scene.object.shape.offset(-contact), max_spheres=settings.max_spheres)
+    except GeometryError as error:  # nothing to block with: the proof cannot start, which proves nothing
+        return ProofResult(
+            ProofOutcome.NOT_PROVEN,
+            cells=0,
+            visited=0,
+            mixed_visited=0,
+            passes=0,
+            time_s=time.perf_counter() - began,
+            message=f"not proven: no inner spheres ({error})",
+            rotation=grid.kind.value,
+            **common,
+        )
     field = ObstacleField.from_scene(scene)
     frame = TranslationFrame(np.asarray(center, dtype=np.float64), radius * (1.0 + ROOT_MARGIN))
     coarse = max(settings.coarse_cell if settings.coarse_cell is not None else COARSE_CELL * L, finest)

@@ -1,0 +1,147 @@
+"""Proven cages (issue #15): tightness and time per separation of ``prove_cage`` on scenes of known threshold.
+
+tightness = proven_caged_max / true threshold, where proven_caged_max is the largest separation of the row's list
+that the proof proves (the separations are fractions of the threshold). Time per separation: the median and the
+largest over the list; each proof gets the row's target time as its budget (``--budget-scale`` scales it).
+
+Rows (``--rows``; the default runs the cheap ones: sphere, torus, torus-low, cube):
+
+- sphere: a 20 mm sphere among four 5 mm pins under a palm (tests/scenes.py), threshold a* = (2R + 2r)/sqrt(2)
+  = 35.36 mm; target >= 0.97 in <= 5 s.
+- torus: a torus (R 40, r 8 mm) on a table, a 4 mm fingertip through its hole hanging from a palm 80 mm up,
+  threshold the tube diameter 16 mm (tip height); target >= 0.75 in <= 120 s.
+- torus-low: the same with the palm 20 mm up (4 mm above the ring): not a row of the issue; it measures what the
+  free space's volume costs (same threshold).
+- cube: a 30 mm cube among four pins under a palm 10 mm above it, separation the pins' distance from the centre;
+  threshold (30 + 2 * 5) / sqrt(2) = 28.28 mm, where the gaps equal the cube's smallest width; target >= 0.8,
+  <= 120 s.
+- nut: examples/four_pin.yaml hex_nut-roll0, against the four-pin lemma's analytic_caged_max (a lower bound of the
+  true threshold); target >= 0.8, <= 120 s.
+- scissors: examples/scissors.yaml ycb-scan-1-finger (the real scan), against analytic_escape_lower (the thinnest
+  handle band); target >= 0.6, <= 300 s.
+
+Run: ``python bench/proof.py`` (about 5 minutes of one core), ``python bench/proof.py --rows nut scissors``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from _common import ROOT, report, scenes
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from cageplan.geometry.shapes import Shape  # noqa: E402
+from cageplan.geometry.transforms import pose_matrix  # noqa: E402
+from cageplan.proof import ProofSettings, prove_cage  # noqa: E402
+from cageplan.scene import Body, Scene  # noqa: E402
+
+
+def low_palm_torus(tip: float, palm: float = 0.02) -> Scene:
+    """tests/scenes.torus_finger with the palm ``palm`` above the table."""
+    torus = Body(
+        "ring",
+        Shape.primitive("torus", major_radius=scenes.TORUS_MAJOR, minor_radius=scenes.TORUS_MINOR),
+        pose_matrix([0, 0, scenes.TORUS_MINOR]),
+    )
+    finger = Body(
+        "finger",
+        Shape.primitive("cylinder", radius=scenes.FINGER_RADIUS, height=palm - tip),
+        pose_matrix([0, 0, 0.5 * (tip + palm)]),
+    )
+    plate = Body("palm", Shape.primitive("box", extents=[0.3, 0.3, 0.01]), pose_matrix([0, 0, palm + 0.005]))
+    return Scene(torus, (finger, plate), (scenes.TABLE,), tip)
+
+
+def config_family(config: str, cage: str):
+    from cageplan.config import load_config
+
+    spec = next(c for c in load_config(ROOT / "examples" / config).cages if c.name == cage)
+    return spec.family
+
+
+def rows() -> dict:
+    """Each row: (threshold, scene of a separation, fractions of the threshold, target tightness, target seconds)."""
+    cube_threshold = (scenes.CUBE_EDGE + 2 * scenes.PIN_RADIUS) / 2**0.5
+
+    def cube(separation: float) -> Scene:
+        return scenes.cube_among_pins(separation * 2**0.5 - scenes.CUBE_EDGE - 2 * scenes.PIN_RADIUS)
+
+    def nut():
+        family = config_family("four_pin.yaml", "hex_nut-roll0")
+        return family.analytic["analytic_caged_max"], family.scene
+
+    def scissors():
+        family = config_family("scissors.yaml", "ycb-scan-1-finger")
+        return family.analytic["analytic_escape_lower"], family.scene
+
+    return {
+        "sphere": (lambda: (scenes.SPHERE_PIN_THRESHOLD, scenes.sphere_four_pins), (0.95, 0.97, 0.98, 0.99), 0.97, 5),
+        "torus": (lambda: (2 * scenes.TORUS_MINOR, scenes.torus_finger), (0.25, 0.5, 0.75), 0.75, 120),
+        "torus-low": (lambda: (2 * scenes.TORUS_MINOR, low_palm_torus), (0.25, 0.5, 0.75), 0.75, 120),
+        "cube": (lambda: (cube_threshold, cube), (0.925, 0.975, 0.9875, 0.99375), 0.8, 120),
+        "nut": (nut, (0.8, 0.9, 0.95), 0.8, 120),
+        "scissors": (scissors, (0.6, 0.8), 0.6, 300),
+    }
+
+
+def run_row(name: str, build, fractions, target: float, seconds: float, scale: float) -> dict:
+    threshold, scene_at = build()
+    settings = ProofSettings(budget_s=seconds * scale)
+    results = []
+    for fraction in fractions:
+        began = time.perf_counter()
+        result = prove_cage(scene_at(fraction * threshold), settings)
+        results.append((fraction, result, time.perf_counter() - began))
+        print(
+            f"  {name} at {fraction:.4g} x threshold: {result.outcome.value} ({result.stage}), {result.cells} cells, "
+            f"{result.passes} floods, {result.memory_bytes / 1e6:.1f} MB, {result.time_s:.1f} s",
+            file=sys.stderr,
+        )
+    proven = [f for f, r, _ in results if r.proven]
+    times = [t for _, _, t in results]
+    return {
+        "row": name,
+        "threshold": threshold,
+        "tightness": max(proven) if proven else 0.0,
+        "target_tightness": target,
+        "outcomes": {f"{f:.4g}": r.outcome.value for f, r, _ in results},
+        "time_median_s": round(statistics.median(times), 3),
+        "time_max_s": round(max(times), 3),
+        "target_time_s": seconds,
+        "budget_s": seconds * scale,
+        "cells_max": max(r.cells for _, r, _ in results),
+        "memory_max_mb": round(max(r.memory_bytes for _, r, _ in results) / 1e6, 1),
+        "slack": results[-1][1].slack,
+        "rotation": results[-1][1].rotation,
+        "symmetry": results[-1][1].symmetry,
+    }
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rows", nargs="+", default=["sphere", "torus", "torus-low", "cube"], choices=list(rows()))
+    parser.add_argument("--budget-scale", type=float, default=1.0, help="multiplies every row's time budget")
+    args = parser.parse_args(argv)
+    table = rows()
+    figures = []
+    for name in args.rows:
+        build, fractions, target, seconds = table[name]
+        figures.append(run_row(name, build, fractions, target, seconds, args.budget_scale))
+        report("proof", figures[-1])
+    print("\n| row | tightness (target) | time per separation, median / max (target) | cells | memory |")
+    print("|---|---|---|---|---|")
+    for f in figures:
+        print(
+            f"| {f['row']} | {f['tightness']:.3g} ({f['target_tightness']}) | {f['time_median_s']:.1f} / "
+            f"{f['time_max_s']:.1f} s ({f['target_time_s']} s) | {f['cells_max']} | {f['memory_max_mb']} MB |"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
