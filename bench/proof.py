@@ -35,26 +35,14 @@ from _common import ROOT, report, scenes
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from cageplan.geometry.shapes import Shape  # noqa: E402
-from cageplan.geometry.transforms import pose_matrix  # noqa: E402
 from cageplan.proof import ProofSettings, prove_cage  # noqa: E402
-from cageplan.scene import Body, Scene  # noqa: E402
+from cageplan.scene import Scene  # noqa: E402
 
 
 def low_palm_torus(tip: float, palm: float = 0.02) -> Scene:
-    """tests/scenes.torus_finger with the palm ``palm`` above the table."""
-    torus = Body(
-        "ring",
-        Shape.primitive("torus", major_radius=scenes.TORUS_MAJOR, minor_radius=scenes.TORUS_MINOR),
-        pose_matrix([0, 0, scenes.TORUS_MINOR]),
-    )
-    finger = Body(
-        "finger",
-        Shape.primitive("cylinder", radius=scenes.FINGER_RADIUS, height=palm - tip),
-        pose_matrix([0, 0, 0.5 * (tip + palm)]),
-    )
-    plate = Body("palm", Shape.primitive("box", extents=[0.3, 0.3, 0.01]), pose_matrix([0, 0, palm + 0.005]))
-    return Scene(torus, (finger, plate), (scenes.TABLE,), tip)
+    """The torus under a fingertip with the palm only ``palm`` above the table (4 mm above the ring by default):
+    the thin free space keeps the proofs fast."""
+    return scenes.torus_finger(tip, palm_height=palm)
 
 
 def config_family(config: str, cage: str):

@@ -41,20 +41,21 @@ FINGER_RADIUS = 0.004
 PALM_HEIGHT = 0.08
 
 
-def torus_finger(tip_height: float, finger_radius: float = FINGER_RADIUS) -> Scene:
-    """A torus lying on a table; a finger through its hole hangs from a palm to ``tip_height``."""
+def torus_finger(tip_height: float, finger_radius: float = FINGER_RADIUS, palm_height: float = PALM_HEIGHT) -> Scene:
+    """A torus lying on a table; a finger through its hole hangs from a palm (underside at ``palm_height``) to
+    ``tip_height``. It escapes iff it can pass under the tip: iff ``tip_height`` exceeds the tube diameter."""
     torus = Body(
         "ring",
         Shape.primitive("torus", major_radius=TORUS_MAJOR, minor_radius=TORUS_MINOR),
         pose_matrix([0, 0, TORUS_MINOR]),
     )
-    length = PALM_HEIGHT - tip_height
+    length = palm_height - tip_height
     finger = Body(
         "finger",
         Shape.primitive("cylinder", radius=finger_radius, height=length),
         pose_matrix([0, 0, tip_height + 0.5 * length]),
     )
-    palm = Body("palm", Shape.primitive("box", extents=[0.3, 0.3, 0.01]), pose_matrix([0, 0, PALM_HEIGHT + 0.005]))
+    palm = Body("palm", Shape.primitive("box", extents=[0.3, 0.3, 0.01]), pose_matrix([0, 0, palm_height + 0.005]))
     return Scene(torus, (finger, palm), (TABLE,), tip_height)
 
 

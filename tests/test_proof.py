@@ -11,15 +11,14 @@ import pytest
 import trimesh
 from conftest import REPO
 from scenes import (
-    FINGER_RADIUS,
     SPHERE_PIN_THRESHOLD,
-    TABLE,
     TORUS_MAJOR,
     TORUS_MINOR,
     closed_box,
     cube_among_pins,
     parallel_plates,
     sphere_four_pins,
+    torus_finger,
 )
 
 from cageplan.errors import GeometryError
@@ -53,23 +52,9 @@ def prove(scene, max_cells: int = 200_000, **kw):
 
 
 def low_palm_torus(tip: float, palm: float = 0.02) -> Scene:
-    """The torus on a table with a fingertip through its hole, hanging from a palm ``palm`` above the table.
-
-    The ring escapes iff it can pass under the tip: iff ``tip`` exceeds the tube diameter (16 mm). The palm 4 mm
-    above the ring keeps the free space thin, which keeps the proofs fast.
-    """
-    torus = Body(
-        "ring",
-        Shape.primitive("torus", major_radius=TORUS_MAJOR, minor_radius=TORUS_MINOR),
-        pose_matrix([0, 0, TORUS_MINOR]),
-    )
-    finger = Body(
-        "finger",
-        Shape.primitive("cylinder", radius=FINGER_RADIUS, height=palm - tip),
-        pose_matrix([0, 0, 0.5 * (tip + palm)]),
-    )
-    plate = Body("palm", Shape.primitive("box", extents=[0.3, 0.3, 0.01]), pose_matrix([0, 0, palm + 0.005]))
-    return Scene(torus, (finger, plate), (TABLE,), tip)
+    """The torus under a fingertip with the palm only ``palm`` above the table (4 mm above the ring by default):
+    the thin free space keeps the proofs fast."""
+    return torus_finger(tip, palm_height=palm)
 
 
 def sphere_points(count: int) -> np.ndarray:

@@ -13,7 +13,7 @@ The flood (:meth:`CellTree.flood`)
 Batches of pending cells, those nearest the far region first, starting from
 the leaves containing the start pose. A pending leaf is classified; blocked
 leaves stop there; free leaves and mixed leaves whose uncertainty is at most
-the minimum size are *visited*; other mixed leaves are split and those of
+their target (or the minimum size) are *visited*; other mixed leaves are split and those of
 their children that touch a visited cell that sent the parent on (or contain
 the start) become pending. A visited leaf makes every leaf it touches
 pending. The flood ends when a visited cell reaches the far region (not

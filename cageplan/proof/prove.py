@@ -10,13 +10,18 @@ object eroded by the contact tolerance δ) with positive clearance leaves, so
 no certified escape exists. Otherwise the answer is "not proven", never
 "escapes".
 
-Refinement is guided by counterexamples: every cell starts with a coarse
-target; a flood that reaches the far region returns the chain of cells it
-went through, and the mixed cells on that chain and around it get half their
-uncertainty as their new target (never below ``min_cell``). The next flood
-splits them, reusing every classification and split so far. The proof stops
-when a flood closes (proven), when a leak runs through cells that can no
-longer be split (not proven), or when the budget is spent.
+Refinement: every cell has a target (mixed cells are split until their
+uncertainty is below it). The targets go from coarse to ``min_cell``, halving
+at each level; at each level a flood runs, and when it reaches the far region
+the mixed cells on the chain of cells it went through, and around that chain,
+also get half their uncertainty as their target (refinement guided by the
+counterexample). Every classification and split is kept from one flood to the
+next. At the last level floods repeat until one closes (proven), until a leak
+runs through cells that no flood will split (not proven), or until the budget
+is spent. Measured on the sphere among pins and the torus under a low palm,
+one leak-guided flood per level was faster than three, and than leak-guided
+refinement from a single coarse level (which needed fifty floods for the
+torus where the schedule needs three).
 
 Stages: any subset of the inner spheres gives a sound proof, and a ball
 ``B(c, ρ)`` inside the object contains, at every orientation, the ball of
