@@ -9,13 +9,24 @@
   supersampling, Gaussian blur and Gaussian noise. It also returns the
   ground-truth object mask and depth.
 
-Rays are cast only inside the object's projected bounding box; the table is
-an analytic plane. Measured on this project's 2-core machine: a 640 x 480
-picture of the 7014-face piston filling a third of the frame takes about
-0.15 s with one sample per pixel and about 0.5 s with 2 x 2 samples; the
-1072-face hex nut at 320 x 240 about 0.02 s (``bench/vision.py`` prints the
-render times of each set). pyrender was not used: it needs an OpenGL context
-(EGL or OSMesa) that a headless wheel install does not provide.
+Rays are cast only inside the object's projected bounding box (``samples x
+samples`` of them per pixel there); the table is an analytic plane seen with
+one ray per pixel elsewhere. Measured on this project's 2-core machine (shared,
+load about 2), a 640 x 480 picture on a wood-textured table, median of three:
+
+=====================  =========  ============  ==================
+mesh                   faces      1 ray/pixel   2 x 2 rays/pixel
+=====================  =========  ============  ==================
+scissors_open          2 022      0.26 s        0.27 s
+hex_nut (0.15 m away)  1 072      0.59 s        0.87 s
+piston (0.45 m away)   7 014      0.68 s        1.22 s
+=====================  =========  ============  ==================
+
+Most of it is per-pixel table work (ray directions and the texture's value
+noise: 0.45 of the nut's 0.51 s under a profiler), not embree. pyrender was
+not tried: it is not installed and would add PyOpenGL, pyglet and a headless
+EGL or OSMesa context, while embree ray casting was installed and fast enough
+for the sets of ``bench/vision.py`` (about 900 pictures).
 """
 
 from __future__ import annotations
