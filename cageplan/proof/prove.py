@@ -307,46 +307,31 @@ def prove_cage(
     grid = rotation_grid_for(scene.object.shape)
     finest = settings.min_cell if settings.min_cell is not None else DEFAULT_MIN_CELL * L
     common = dict(contact_tolerance=contact, slack=finest)
-    if not start.ok:
+
+    def before_any_cell(outcome: ProofOutcome, message: str) -> ProofResult:
+        """A result decided before the first cell: nothing was built."""
         return ProofResult(
-            ProofOutcome.INVALID_START,
+            outcome,
             cells=0,
             visited=0,
             mixed_visited=0,
             passes=0,
             time_s=time.perf_counter() - began,
-            message=start.message,
+            message=message,
             rotation=grid.kind.value,
             **common,
         )
+
+    if not start.ok:
+        return before_any_cell(ProofOutcome.INVALID_START, start.message)
     center, radius = far_region(scene, tolerances)
     position, rotation = scene.object.pose[:3, 3], scene.object.pose[:3, :3]
     if np.linalg.norm(position - center) >= radius:
-        return ProofResult(
-            ProofOutcome.NOT_PROVEN,
-            cells=0,
-            visited=0,
-            mixed_visited=0,
-            passes=0,
-            time_s=time.perf_counter() - began,
-            message="the start already lies in the far region",
-            rotation=grid.kind.value,
-            **common,
-        )
+        return before_any_cell(ProofOutcome.NOT_PROVEN, "the start already lies in the far region")
     try:
         spheres = inner_spheres(scene.object.shape.offset(-contact), max_spheres=settings.max_spheres)
     except GeometryError as error:  # nothing to block with: the proof cannot start, which proves nothing
-        return ProofResult(
-            ProofOutcome.NOT_PROVEN,
-            cells=0,
-            visited=0,
-            mixed_visited=0,
-            passes=0,
-            time_s=time.perf_counter() - began,
-            message=f"not proven: no inner spheres ({error})",
-            rotation=grid.kind.value,
-            **common,
-        )
+        return before_any_cell(ProofOutcome.NOT_PROVEN, f"not proven: no inner spheres ({error})")
     field = ObstacleField.from_scene(scene)
     frame = TranslationFrame(np.asarray(center, dtype=np.float64), radius * (1.0 + ROOT_MARGIN))
     coarse = max(settings.coarse_cell if settings.coarse_cell is not None else COARSE_CELL * L, finest)
