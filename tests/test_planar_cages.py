@@ -246,7 +246,10 @@ def test_margin_config_errors(write_config):
     text = robots_config(CROSS, CROSS_RAYS) + "    margin: {samples: 0, seed: -1}\n"
     with pytest.raises(ConfigError) as error:
         load_config(write_config(text))
-    assert error.value.problems == ["cages[0].margin.samples: must be a whole number from 1 to 256, got 0"]
+    assert error.value.problems == [
+        "cages[0].margin.samples: must be a whole number from 1 to 256, got 0",
+        "cages[0].margin.seed: must be a whole number >= 0, got -1",
+    ]
     box = robots_config(CROSS, CROSS_RAYS).replace(
         "plate: {polygon: " + CROSS + ", thickness: 0.004}",
         "plate: {primitive: {type: box, extents: [0.1, 0.1, 0.01]}}",

@@ -60,6 +60,7 @@ from ..scene import Body, CageFamily, centred_object
 from ..schema import _fmt
 from .base import CageParams, build_error, static_bodies
 from .jaws import ObjectProbe, groups_soft_contact_max, world_bounds
+from .margin import QUERY_MARGIN_KEYS, MarginSpec, parse_margin, position_margin_fields
 
 log = logging.getLogger(__name__)
 
@@ -88,6 +89,8 @@ class HandParams(CageParams):
     centre : (2,) tuple of float or None
     palm_shape : str
     palm_size, palm_thickness, palm_height : float or None
+    margin : MarginSpec or None
+        ``margin: {samples, seed, checks}``: sample the position margin (:mod:`cageplan.cages.margin`).
     """
 
     fingers: int = 2
@@ -102,6 +105,7 @@ class HandParams(CageParams):
     palm_size: float | None = None
     palm_thickness: float | None = None
     palm_height: float | None = None
+    margin: MarginSpec | None = None
 
 
 @dataclass(frozen=True)
@@ -176,7 +180,7 @@ class HandCageType:
     """``type: hand`` (a :class:`~cageplan.cages.base.CageType` registry entry)."""
 
     name = "hand"
-    keys = ("hand",)
+    keys = ("hand", "margin")
     required = ("hand",)
 
     def parse(self, problems, path, raw) -> HandParams | None:
@@ -235,6 +239,7 @@ class HandCageType:
             problems.number(f"{base}.palm.thickness", palm["thickness"], positive=True) if "thickness" in palm else None
         )
         height = problems.number(f"{base}.palm.height", palm["height"]) if "height" in palm else None
+        margin = parse_margin(problems, f"{path}.margin", raw["margin"], QUERY_MARGIN_KEYS) if "margin" in raw else None
         if len(problems.items) > before or None in (fingers, lengths, width, thickness, values.get("base_radius")):
             return None
         return HandParams(
@@ -251,6 +256,7 @@ class HandCageType:
             palm_size=size,
             palm_thickness=palm_thickness,
             palm_height=height,
+            margin=margin,
         )
 
     def build(self, params: HandParams, obj, object_pose, environment) -> HandFamily:
@@ -316,6 +322,9 @@ class HandCageType:
                 np.asarray(object_pose, dtype=np.float64),
             )
         analytic = {**analytic, "separation_min": low, "separation_max": high}
+        if params.margin is not None:
+            slack = _torus_slack(obj, kinematics) if obj.shape.kind == "torus" else None
+            analytic = {**analytic, **position_margin_fields(replace(family, analytic=analytic), params.margin, slack)}
         log.debug(
             "hand %s: palm at z=%.6g, separations %.6g to %.6g, contact at s=%s, %s",
             params.path,
@@ -369,3 +378,18 @@ def _contact_separation(family: HandFamily, probe: ObjectProbe, low: float, high
         return None
     fails = max(inward.fails, low)
     return bisect_transition(clear, inward.holds, fails, 1e-7 * scale).holds
+
+
+def _torus_slack(obj, kinematics: HandKinematics):
+    """How far eqs. (3) and (4) let their gaps grow at a separation: ``d_tip <= 2r`` and ``D < 2r``.
+
+    Moving each finger by ``e`` changes every distance between tips (and between soft parts) by at most ``2 e``
+    (:func:`cageplan.cages.margin.analytic_margin`).
+    """
+    diameter = 2.0 * obj.shape.param("minor_radius")
+
+    def slack(separation: float) -> float:
+        d_tip, gap = kinematics.distances(separation)
+        return diameter - (d_tip if kinematics.soft_radius is None else max(d_tip, gap))
+
+    return slack

@@ -77,6 +77,7 @@ from ..geometry.transforms import pose_matrix, rpy_to_matrix
 from ..scene import Body, CageFamily, centred_object
 from ..schema import _fmt
 from .base import CageParams, build_error, static_bodies
+from .margin import QUERY_MARGIN_KEYS, MarginSpec, parse_margin, position_margin_fields
 
 log = logging.getLogger(__name__)
 
@@ -119,6 +120,8 @@ class JawsParams(CageParams):
         The gripper axis ``(x, y)``.
     palm_size : (2,) float or None
     palm_thickness, palm_height : float or None
+    margin : MarginSpec or None
+        ``margin: {samples, seed, checks}``: sample the position margin (:mod:`cageplan.cages.margin`).
     """
 
     count: int = 4
@@ -133,6 +136,7 @@ class JawsParams(CageParams):
     palm_size: tuple | None = None
     palm_thickness: float | None = None
     palm_height: float | None = None
+    margin: MarginSpec | None = None
 
 
 @dataclass(frozen=True)
@@ -209,7 +213,7 @@ class JawsCageType:
     """``type: jaws`` (a :class:`~cageplan.cages.base.CageType` registry entry)."""
 
     name = "jaws"
-    keys = ("jaws",)
+    keys = ("jaws", "margin")
     required = ("jaws",)
 
     def parse(self, problems, path, raw) -> JawsParams | None:
@@ -261,6 +265,7 @@ class JawsCageType:
             problems.number(f"{base}.palm.thickness", palm["thickness"], positive=True) if "thickness" in palm else None
         )
         height = problems.number(f"{base}.palm.height", palm["height"]) if "height" in palm else None
+        margin = parse_margin(problems, f"{path}.margin", raw["margin"], QUERY_MARGIN_KEYS) if "margin" in raw else None
         if len(problems.items) > before or radius is None or count is None:
             return None
         return JawsParams(
@@ -277,6 +282,7 @@ class JawsCageType:
             palm_size=None if size is None else tuple(float(v) for v in size),
             palm_thickness=thickness,
             palm_height=height,
+            margin=margin,
         )
 
     def build(self, params: JawsParams, obj, object_pose, environment) -> JawsFamily:
@@ -319,6 +325,11 @@ class JawsCageType:
         family = replace(family, contact_separation=contact, analytic=_conditions(obj, family, params))
         if soft > 0:
             family = replace(family, soft_contact_max=jaws_soft_contact_max(family, contact or 0.0, probe))
+        if params.margin is not None:
+            slack = _sphere_slack(obj, family, params)
+            family = replace(
+                family, analytic={**family.analytic, **position_margin_fields(family, params.margin, slack)}
+            )
         log.debug(
             "jaws %s: palm at z=%.6g, fingers at z=%.6g and %.6g, contact at s=%s",
             params.path,
@@ -627,3 +638,25 @@ def _conditions(obj, family: JawsFamily, params: JawsParams) -> dict:
     return sphere_conditions(
         gripper_of(family, params.soft_radius), obj.shape.param("radius"), family.object.pose[:3, 3]
     )
+
+
+def _sphere_slack(obj, family: JawsFamily, params: JawsParams):
+    """How far eqs. (5) and (6) let their gaps grow at a separation, for a sphere (``None`` for other objects).
+
+    Eq. (5) needs ``max{A, d_tip} < 2R`` and eq. (6) ``min{d_soft} < 2R``; moving each jaw by ``e`` changes
+    every gap by at most ``2 e`` (:func:`cageplan.cages.margin.analytic_margin`).
+    """
+    if obj.shape.kind != "sphere":
+        return None
+    from ..analytic.jaws import corner_gap, soft_gaps, tip_gap
+
+    gripper = gripper_of(family, params.soft_radius)
+    diameter = 2.0 * obj.shape.param("radius")
+
+    def slack(separation: float) -> float:
+        rigid = diameter - max(corner_gap(gripper, separation), tip_gap(gripper, separation))
+        if params.soft_radius is None:
+            return rigid
+        return min(rigid, diameter - min(soft_gaps(gripper, separation)))
+
+    return slack

@@ -46,18 +46,22 @@ from ..geometry.transforms import pose_matrix
 from ..probes import DEFAULT_PROBES, ProbeKind
 from ..scene import Body, CageFamily, centred_object
 from .base import CageParams, build_error, static_bodies
+from .margin import (  # noqa: F401  (MARGIN_TOLERANCE: the search's tolerance in rigid radii, for callers)
+    MARGIN_TOLERANCE,
+    PositionMargin,
+    clear_separation,
+    margin_fields,
+    parse_margin,
+    search_margin,
+    unit_draws,
+)
 
 log = logging.getLogger(__name__)
 
 FORMATIONS = ("triangle", "positions", "rays")
 ROBOT_KEYS = ("r_rigid", "r_soft", "height")
-MARGIN_KEYS = ("samples", "seed")
-#: Default and largest number of sampled perturbations of the position margin.
-MARGIN_SAMPLES, MARGIN_SAMPLES_MAX = 16, 256
 #: Yaw step of the exact planar oracle in the margin's checks (radians), as the exact soft hold of the rows.
 MARGIN_YAW_STEP = math.radians(1.0)
-#: The margin's search, in rigid radii: first step (then doubling), largest margin looked for, bisection tolerance.
-MARGIN_FIRST_STEP, MARGIN_LIMIT, MARGIN_TOLERANCE = 1.0 / 32.0, 1.0, 1.0 / 256.0
 
 
 @dataclass(frozen=True)
@@ -262,10 +266,10 @@ class RobotsCageType:
                     return None
             params.update(positions=tuple(tuple(p) for p in parsed))
         if "margin" in raw:
-            margin = _parse_margin(problems, f"{path}.margin", raw["margin"])
+            margin = parse_margin(problems, f"{path}.margin", raw["margin"])
             if margin is None:
                 return None
-            params.update(margin_samples=margin[0], margin_seed=margin[1])
+            params.update(margin_samples=margin.samples, margin_seed=margin.seed)
         if r_rigid is None:
             return None
         return RobotsParams(**params)
@@ -320,7 +324,7 @@ class RobotsCageType:
         if params.margin_samples:
             result = sampled_position_margin(family, outline.polygon, params.margin_samples, params.margin_seed)
             key = "position_margin_sampled" if "position_margin" in family.analytic else "position_margin"
-            sampled = {key: result.margin, "position_margin_samples": result.samples}
+            sampled = margin_fields(result, key)
             family = replace(family, analytic={**family.analytic, **sampled}, margin=result, polygon=outline.polygon)
         if soft > 0:
             from ..soft import soft_contact_max
@@ -460,50 +464,6 @@ def _t_shape_margin(shape, params: RobotsParams, d: dict) -> float:
     return 0.5 * min(slack)
 
 
-def _parse_margin(problems, path: str, raw) -> tuple | None:
-    """``margin: {samples, seed}`` -> ``(samples, seed)`` or ``None`` (a problem was added)."""
-    spec = problems.mapping(path, raw if raw is not None else {}, MARGIN_KEYS)
-    if spec is None:
-        return None
-    samples, seed = spec.get("samples", MARGIN_SAMPLES), spec.get("seed", 1)
-    if not (isinstance(samples, int) and not isinstance(samples, bool) and 1 <= samples <= MARGIN_SAMPLES_MAX):
-        problems.add(f"{path}.samples", f"must be a whole number from 1 to {MARGIN_SAMPLES_MAX}, got {samples!r}")
-        return None
-    if not (isinstance(seed, int) and not isinstance(seed, bool) and seed >= 0):
-        problems.add(f"{path}.seed", f"must be a whole number >= 0, got {seed!r}")
-        return None
-    return samples, seed
-
-
-@dataclass(frozen=True)
-class PositionMargin:
-    """The sampled robustness of a planar robots cage (:func:`sampled_position_margin`).
-
-    Attributes
-    ----------
-    margin : float or None
-        The largest ``e`` found for which every sample keeps the cage (and the hold); ``None`` when a sample
-        fails already at ``MARGIN_TOLERANCE`` radii, ``MARGIN_LIMIT`` radii when nothing failed up to there.
-    samples : int
-        Perturbations sampled (the same unit perturbations at every ``e``).
-    directions : (samples, n, 2) float
-        The unit-disc perturbations: robot ``i`` of sample ``k`` moves by ``e * directions[k, i]``.
-    failing : float or None
-        The smallest ``e`` at which a sample failed (the bisection's other end).
-    worst : int or None
-        The first sample that failed there: the worst sampled perturbation.
-    verdict : str
-        What the oracle said of it there (``escapes``, ``loose`` or ``undecided``; empty when none failed).
-    """
-
-    margin: float | None
-    samples: int
-    directions: np.ndarray
-    failing: float | None = None
-    worst: int | None = None
-    verdict: str = ""
-
-
 def sampled_position_margin(family: RobotsFamily, polygon, samples: int, seed: int) -> PositionMargin:
     """The paper's robustness claim, sampled where no closed form gives it: the largest per-robot error ``e`` kept.
 
@@ -535,15 +495,14 @@ def sampled_position_margin(family: RobotsFamily, polygon, samples: int, seed: i
     start = family.start
     rigid = family.robot.param("radius")
     soft = rigid + family.soft_layer if family.soft_layer > 0 else None
-    rng = np.random.default_rng(seed)
-    count = len(family.anchors)
-    angles = rng.uniform(0.0, 2.0 * math.pi, size=(samples, count))
-    radii = np.sqrt(rng.random((samples, count)))  # uniform in the disc
-    directions = np.stack([radii * np.cos(angles), radii * np.sin(angles)], axis=-1)
-    record = {}
+    directions = unit_draws(samples, len(family.anchors), seed, 2)
+    placements = {}  # e -> separation: every draw at one error shares its placement
 
-    def verdict(e: float, k: int, separation: float) -> str:
+    def judge(e: float, k: int) -> str:
         """``held``, or why not."""
+        if e not in placements:
+            placements[e] = margin_separation(family, polygon, e)
+        separation = placements[e]
         centres = [np.asarray(p) + e * directions[k, i] for i, p in enumerate(family.robot_positions(separation))]
         discs = [Disc((float(c[0]), float(c[1])), rigid) for c in centres]
         if soft is None:
@@ -556,28 +515,7 @@ def sampled_position_margin(family: RobotsFamily, polygon, samples: int, seed: i
             return "undecided"
         return "held" if result is HoldVerdict.HELD else result.value
 
-    def keeps(e: float) -> bool:
-        separation = margin_separation(family, polygon, e)
-        for k in range(samples):
-            outcome = verdict(e, k, separation)
-            if outcome != "held":
-                record[e] = (k, outcome)
-                return False
-        return True
-
-    smallest = MARGIN_TOLERANCE * rigid  # at e = 0 the robots may touch the object, which the oracle cannot judge
-    if not keeps(smallest):
-        k, outcome = record[smallest]
-        return PositionMargin(None, samples, directions, smallest, k, outcome)
-    bracket = step_until_fails(keeps, smallest, MARGIN_FIRST_STEP * rigid, MARGIN_LIMIT * rigid, growth=2.0)
-    if bracket is None:
-        return PositionMargin(MARGIN_LIMIT * rigid, samples, directions)
-    found = bisect_transition(keeps, bracket.holds, bracket.fails, MARGIN_TOLERANCE * rigid)
-    worst, outcome = record[found.fails]
-    log.debug(
-        "position margin %.6g (%d samples), sample %d %s at %.6g", found.holds, samples, worst, outcome, found.fails
-    )
-    return PositionMargin(found.holds, samples, directions, found.fails, worst, outcome)
+    return search_margin(judge, samples, directions, rigid)
 
 
 def margin_separation(family: RobotsFamily, polygon, e: float) -> float:
@@ -588,15 +526,12 @@ def margin_separation(family: RobotsFamily, polygon, e: float) -> float:
     """
     placed = shapely_placed(polygon, family.start)
     rigid = family.robot.param("radius")
+
+    def clearance(separation: float) -> float:
+        return min(placed.distance(_point(p)) for p in family.robot_positions(separation)) - rigid
+
     base = family.contact_separation or 0.0
-
-    def short(separation: float) -> bool:
-        return min(placed.distance(_point(p)) for p in family.robot_positions(separation)) - rigid < e
-
-    if e <= 0.0 or not short(base):
-        return base
-    bracket = step_until_fails(short, base, e, 1e3 * rigid, growth=2.0)
-    return bisect_transition(short, bracket.holds, bracket.fails, 1e-9 * rigid).fails
+    return clear_separation(clearance, base, e, base + 1e3 * rigid, 1e-9 * rigid)
 
 
 def shapely_placed(polygon, start):
