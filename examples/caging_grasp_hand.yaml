@@ -11,6 +11,11 @@
 # contact_separation is where a rigid link first touches the object as the hand closes from open (none for the torus:
 # its tube sits between the fingers), soft_contact_max where the soft parts of some finger stop pressing on it, and
 # grasp_max the largest caged separation at which no pose sampled inside the cage is loose.
+# position_margin (torus, ball and can with three fingers; the torus with two): the largest error e of every finger
+# (16 seeded unit-ball draws, each finger moved rigidly by e times its draw, from where every link is e clear of the
+# object) that keeps each finger's soft part pressing on the object and the rigid cage (an escape query of 4000 checks
+# per draw, the worst draw at the margin again with 16000). For the torus, position_margin_analytic is half the slack of
+# eqs. (3) and (4) (cageplan/cages/margin.py); its soft parts never press on it, so its sampled margin is none.
 # The ball and the can (diameter 30 mm) start at that first touch: s is measured above it (above_contact).
 units: m
 display_units: mm
@@ -30,12 +35,14 @@ cages:
     object: ring
     object_pose: {position: [-0.03, 0, 0]}   # finger 2 (at -x) through the hole, finger 1 outside
     hand: *two
+    margin: {samples: 16, seed: 1, checks: 4000}
     separation: {start: 0.006, stop: 0.024, step: 0.002}
   - name: ring-three-finger
     type: hand
     object: ring
     object_pose: {position: [0.03, 0, 0]}    # finger 1 (at +x) through the hole, fingers 2 and 3 outside
     hand: *three
+    margin: {samples: 16, seed: 1, checks: 4000}
     separation: {start: 0.006, stop: 0.028, step: 0.002}
   - name: ball-two-finger
     type: hand
@@ -46,6 +53,7 @@ cages:
     type: hand
     object: ball
     hand: *three
+    margin: {samples: 16, seed: 1, checks: 4000}
     separation: {above_contact: [0.0, 0.024], step: 0.002}
   - name: can-two-finger
     type: hand
@@ -56,4 +64,5 @@ cages:
     type: hand
     object: can
     hand: *three
+    margin: {samples: 16, seed: 1, checks: 4000}
     separation: {above_contact: [0.0, 0.024], step: 0.002}

@@ -8,6 +8,10 @@
 # For the ball the paper's sufficient conditions are reported beside the verdicts (cageplan/analytic/jaws.py):
 # condition_rigid = sqrt(2) (2R + 2r) = 65.05 mm (eq. 5, the gap between neighbouring posts reaches the ball's
 # diameter; escapes are certified from 65.2 mm), condition_soft = 2 (R + r_s) = 52 mm (eq. 6).
+# position_margin (ball, cuboid, ring): the largest error e of every jaw (16 seeded unit-ball draws, each jaw moved
+# rigidly by e times its draw, the jaws placed e clear of the object) that keeps every jaw's soft part pressing on the
+# object and the rigid cage (an escape query of 4000 checks per draw; the worst draw at the margin again with 16000).
+# For the ball, position_margin_analytic is half the slack of eqs. (5) and (6): 1.5 mm (cageplan/cages/margin.py).
 # The hollow cylinder (tube), the bottomed one (cup), the dumbbell and the bulb are primitives with a convex
 # decomposition (cageplan/geometry/revolve.py); the paper gives no condition for them. The tube and the cup stand
 # upright (the cup open at the top); the dumbbell and the bulb lie along x, and the cylindrical jaws close on the
@@ -35,17 +39,20 @@ cages:
     type: jaws
     object: ball
     jaws: *gripper
+    margin: {samples: 16, seed: 1, checks: 4000}
     separation: {start: 0.046, stop: 0.072, step: 0.002}
   - name: cuboid-four-jaw
     type: jaws
     object: cuboid
     jaws: *cuboid_gripper
+    margin: {samples: 16, seed: 1, checks: 4000}
     separation: {above_contact: [0.0, 0.024], step: 0.002}
   # the ring lies flat; the fingers pass 3 mm below and above it (the default clearance, one link radius)
   - name: ring-four-jaw
     type: jaws
     object: ring
     jaws: *ring_gripper
+    margin: {samples: 16, seed: 1, checks: 4000}
     separation: {above_contact: [0.0, 0.024], step: 0.002}
   - name: tube-four-jaw
     type: jaws

@@ -315,6 +315,12 @@ def sampled_position_margin_3d(family, spec: MarginSpec) -> PositionMargin:
 
     draws = margin_scenes(family, spec)
     scale = margin_scale(family, draws.base)
+    log.info(
+        "%s: sampling the position margin (%d draws, escape queries of %d checks)",
+        family.object.name,
+        spec.samples,
+        spec.checks,
+    )
     soft = family.soft_layer > 0
 
     def query(e: float, k: int, checks: int) -> str:
