@@ -78,6 +78,34 @@ class Separations:
     measure: Callable
     radii: np.ndarray
 
+    def remembering(self, position: np.ndarray, quat: np.ndarray) -> "Separations":
+        """The same oracle, measuring each pair at one pose (the start) only once.
+
+        Every probe and every certified path begins at the start: its first
+        step measures every pair there, and so does the start's clearance.
+
+        Parameters
+        ----------
+        position : (3,) float
+        quat : (4,) float
+        """
+        anchor = (np.array(position, dtype=np.float64), np.array(quat, dtype=np.float64))
+        memo: dict = {}
+        measure = self.measure
+
+        def measured(at_position, at_quat, pair):
+            if np.array_equal(at_position, anchor[0]) and np.array_equal(at_quat, anchor[1]):
+                if pair not in memo:
+                    memo[pair] = measure(at_position, at_quat, pair)
+                return memo[pair]
+            return measure(at_position, at_quat, pair)
+
+        return Separations(measured, self.radii)
+
+    def smallest(self, position: np.ndarray, quat: np.ndarray) -> float:
+        """The smallest distance over every pair at a pose: the clearance (:meth:`CollisionWorld.clearance`)."""
+        return min(self.measure(position, quat, pair)[0] for pair in range(len(self.radii)))
+
 
 @dataclass(frozen=True)
 class Certificate:

@@ -300,39 +300,46 @@ def run_probes(
                 return outcome
         return None
 
-    # 1. corners where a slide may start: the start itself (straight out), lifted poses, turned poses
-    corners = [(position, quat, "probe: straight ", None)] if ProbeKind.STRAIGHT in kinds else []
-    for direction in directions if ProbeKind.LIFT in kinds else ():
-        if spent():
-            break
-        out = _distance_to_sphere(position, direction, goal_center, goal_radius)
-        reach = min(free_stretch(position, direction, out, refine=True), settings.max_lift * length_scale)
-        for lift in _lifts(reach, resolution, settings.lifts):
-            corners.append(
-                (position + lift * direction, quat, f"probe: {lift:.4g} along {_fmt(direction)}, then ", direction)
-            )
     start_rotation = quat_to_matrix(quat)
-    for axis in turn_axes if ProbeKind.TURN in kinds else ():
-        for degrees in TURN_ANGLES:
+
+    def corners():
+        """Corners where a slide may start, lazily: the start itself (straight out), lifted poses, turned poses.
+
+        Each is made only when the slides from the ones before failed: a lift's stretch costs checks that a
+        straight escape does not need.
+        """
+        nonlocal checks
+        if ProbeKind.STRAIGHT in kinds:
+            yield position, quat, "probe: straight ", None
+        for direction in directions if ProbeKind.LIFT in kinds else ():
             if spent():
-                break
-            turned = matrix_to_quat(axis_angle_matrix(axis, np.radians(degrees)) @ start_rotation)
-            turns = int(np.ceil(np.radians(abs(degrees)) * length_scale / resolution))
-            if turns > settings.max_checks - checks:
-                break
-            free = True
-            for k in range(1, turns + 1):
-                checks += 1
-                if not is_free(position, interpolate(start, np.concatenate([position, turned]), k / turns)[3:]):
-                    free = False
+                return
+            out = _distance_to_sphere(position, direction, goal_center, goal_radius)
+            reach = min(free_stretch(position, direction, out, refine=True), settings.max_lift * length_scale)
+            for lift in _lifts(reach, resolution, settings.lifts):
+                yield position + lift * direction, quat, f"probe: {lift:.4g} along {_fmt(direction)}, then ", direction
+        for axis in turn_axes if ProbeKind.TURN in kinds else ():
+            for degrees in TURN_ANGLES:
+                if spent():
+                    return
+                turned = matrix_to_quat(axis_angle_matrix(axis, np.radians(degrees)) @ start_rotation)
+                turns = int(np.ceil(np.radians(abs(degrees)) * length_scale / resolution))
+                if turns > settings.max_checks - checks:
                     break
-            if free:
-                corners.append((position, turned, f"probe: turn {degrees:g} deg about {_fmt(axis)}, then ", None))
-    # 2. slides out of the widest corners first: certification advances in steps of the clearance
-    for index in range(len(corners)):
+                free = True
+                for k in range(1, turns + 1):
+                    checks += 1
+                    if not is_free(position, interpolate(start, np.concatenate([position, turned]), k / turns)[3:]):
+                        free = False
+                        break
+                if free:
+                    yield position, turned, f"probe: turn {degrees:g} deg about {_fmt(axis)}, then ", None
+
+    # 2. slides out of each corner, in the order they are made
+    for corner in corners():
         if spent():
             break
-        found = slide_out(*corners[index])
+        found = slide_out(*corner)
         if found is not None:
             return found
     # 3. turning probes: screw out about the object's own vertical, or orbit an effector and slide out

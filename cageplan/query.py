@@ -269,7 +269,8 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         )
 
     # -- plan, certify, refine ----------------------------------------------
-    start_clearance = float(world.clearance(start.position, start.quat))
+    separations = world.separations().remembering(start.position, start.quat)
+    start_clearance = float(separations.smallest(start.position, start.quat))
     if 0.0 < start_clearance < 2.0 * floor:
         # A start that rests on a body keeps only the clearance its erosion gives there (kappa * delta, as little as
         # 0.05 delta at a sharp blade): a floor above that would reject every path at its first state. The floor only
@@ -297,7 +298,6 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
             f"beyond the far region's radius {goal_radius:.6g}",
             **common,
         )
-    separations = world.separations()
     probe_time = 0.0
     if settings.probes:
         probe_began = time.perf_counter()

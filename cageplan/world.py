@@ -69,8 +69,8 @@ def fcl_parts(shape: Shape) -> list:
     return [(bvh, vertex_support(vertices))]
 
 
-#: Worlds built lately share their FCL geometries: a BVH of a 4,000-triangle torus takes 7 ms to build, more than
-#: a whole escape query at an easy separation. Shapes are immutable, so (the shape itself, offset) is the key.
+#: Worlds built lately share their FCL geometries and meshes: a BVH of a 4,000-triangle torus takes 7 ms to build,
+#: more than a whole escape query at an easy separation. Shapes are immutable, so (the shape itself, what) is the key.
 PARTS_CACHE_SIZE = 32
 _parts_cache: OrderedDict = OrderedDict()
 
@@ -88,16 +88,26 @@ def shared_parts(shape: Shape, offset: float) -> list:
     -------
     parts : list of (fcl.CollisionGeometry, Support)
     """
-    key = (id(shape), float(offset))
+    return _shared(shape, ("parts", float(offset)), lambda: fcl_parts(shape.offset(offset)))
+
+
+def shared_mesh(shape: Shape):
+    """:meth:`Shape.to_trimesh`, reusing a recent world's (read-only: tessellating a cylinder takes 3 ms)."""
+    return _shared(shape, ("mesh",), shape.to_trimesh)
+
+
+def _shared(shape: Shape, what: tuple, build):
+    """What ``build()`` makes of ``shape``, from the cache when a recent world made it already."""
+    key = (id(shape),) + what
     hit = _parts_cache.get(key)
     if hit is not None and hit[0] is shape:
         _parts_cache.move_to_end(key)
         return hit[1]
-    parts = fcl_parts(shape.offset(offset))
-    _parts_cache[key] = (shape, parts)  # holding the shape keeps its id from being reused
+    made = build()
+    _parts_cache[key] = (shape, made)  # holding the shape keeps its id from being reused
     while len(_parts_cache) > PARTS_CACHE_SIZE:
         _parts_cache.popitem(last=False)
-    return parts
+    return made
 
 
 #: Shapes FCL has as exact solids, and how each is made.
@@ -288,14 +298,14 @@ class CollisionWorld:
         if not surfaces and not self._surface_object:
             return []  # solids only: FCL already reports containment as collision
         rotation = quat_to_matrix(quat)
-        object_mesh = self.scene.object.shape.to_trimesh()
+        object_mesh = shared_mesh(self.scene.object.shape)
         object_point = object_mesh.vertices[0] @ rotation.T + np.asarray(position)
         enclosed = []
         for body in self.scene.obstacles:
             body_is_surface = body.shape.kind in SURFACE_KINDS
             if not (body_is_surface or self._surface_object):
                 continue
-            body_mesh = body.shape.to_trimesh()
+            body_mesh = shared_mesh(body.shape)
             if body_is_surface and body_mesh.is_watertight:
                 local = (object_point - body.pose[:3, 3]) @ body.pose[:3, :3]
                 if bool(body_mesh.contains(local[None])[0]):
