@@ -59,6 +59,10 @@ raw:
       - 0
       - 0
     hand: *id001
+    margin:
+      samples: 16
+      seed: 1
+      checks: 4000
     separation:
       start: 0.006
       stop: 0.024
@@ -72,6 +76,10 @@ raw:
       - 0
       - 0
     hand: *id002
+    margin:
+      samples: 16
+      seed: 1
+      checks: 4000
     separation:
       start: 0.006
       stop: 0.028
@@ -89,6 +97,10 @@ raw:
     type: hand
     object: ball
     hand: *id002
+    margin:
+      samples: 16
+      seed: 1
+      checks: 4000
     separation:
       above_contact:
       - 0.0
@@ -107,6 +119,10 @@ raw:
     type: hand
     object: can
     hand: *id002
+    margin:
+      samples: 16
+      seed: 1
+      checks: 4000
     separation:
       above_contact:
       - 0.0
@@ -145,7 +161,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e04640bffa877ad5
+  config_hash: 4d59431a76bee76d
 - name: ring-three-finger
   type: hand
   object: ring
@@ -180,7 +196,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d9df92885103aad2
+  config_hash: 97e771a7662cb11b
 - name: ball-two-finger
   type: hand
   object: ball
@@ -248,7 +264,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f3cbdf9bef528a36
+  config_hash: 3df5c716f14a06f1
 - name: can-two-finger
   type: hand
   object: can
@@ -316,4 +332,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 42a6095a111e2678
+  config_hash: 2dbda0fb5f547023

@@ -71,6 +71,10 @@ raw:
     type: jaws
     object: ball
     jaws: *id001
+    margin:
+      samples: 16
+      seed: 1
+      checks: 4000
     separation:
       start: 0.046
       stop: 0.072
@@ -79,6 +83,10 @@ raw:
     type: jaws
     object: cuboid
     jaws: *id002
+    margin:
+      samples: 16
+      seed: 1
+      checks: 4000
     separation:
       above_contact:
       - 0.0
@@ -88,6 +96,10 @@ raw:
     type: jaws
     object: ring
     jaws: *id003
+    margin:
+      samples: 16
+      seed: 1
+      checks: 4000
     separation:
       above_contact:
       - 0.0
@@ -187,7 +199,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 4cd3ad44ba6bc7ee
+  config_hash: f5d18763a513c9f6
 - name: cuboid-four-jaw
   type: jaws
   object: cuboid
@@ -223,7 +235,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5c1e1cb4801d0562
+  config_hash: 2616f0d815cb25fd
 - name: ring-four-jaw
   type: jaws
   object: ring
@@ -259,7 +271,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3f93fe81acfd8b16
+  config_hash: 592e87d416b9ba87
 - name: tube-four-jaw
   type: jaws
   object: tube
