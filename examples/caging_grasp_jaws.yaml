@@ -12,8 +12,8 @@
 # rigidly by e times its draw, the jaws placed e clear of the object) that keeps every jaw's soft part pressing on the
 # object and the rigid cage (an escape query of 4000 checks per draw; the worst draw at the margin again with 16000).
 # For the ball, position_margin_analytic is half the slack of eqs. (5) and (6): 1.5 mm (cageplan/cages/margin.py).
-# The hollow cylinder (tube), the bottomed one (cup), the dumbbell and the bulb are primitives with a convex
-# decomposition (cageplan/geometry/revolve.py); the paper gives no condition for them. The tube and the cup stand
+# The solid cylinder (can), the hollow one (tube), the bottomed one (cup), the dumbbell and the bulb are primitives with a convex
+# decomposition (cageplan/geometry/revolve.py); the paper gives no condition for them. The can, the tube and the cup stand
 # upright (the cup open at the top); the dumbbell and the bulb lie along x, and the cylindrical jaws close on the
 # dumbbell's bar between its spheres (opening_ratio 0.25: 8.75 mm from the bar's axis when the posts touch the spheres;
 # its fingers pass 4 mm above and below it, out of reach of their 3 mm soft parts).
@@ -30,6 +30,7 @@ objects:
   ball: {primitive: {type: sphere, radius: 0.02}}
   cuboid: {primitive: {type: box, extents: [0.04, 0.03, 0.025]}}
   ring: {primitive: {type: torus, major_radius: 0.02, minor_radius: 0.007}}
+  can: {primitive: {type: cylinder, radius: 0.02, height: 0.03}}
   tube: {primitive: {type: tube, outer_radius: 0.02, inner_radius: 0.014, height: 0.03}}
   cup: {primitive: {type: cup, outer_radius: 0.02, inner_radius: 0.016, height: 0.03, bottom: 0.004}}
   dumbbell: {primitive: {type: dumbbell, sphere_radius: 0.012, bar_radius: 0.005, bar_length: 0.016}}
@@ -53,6 +54,11 @@ cages:
     object: ring
     jaws: *ring_gripper
     margin: {samples: 16, seed: 1, checks: 4000}
+    separation: {above_contact: [0.0, 0.024], step: 0.002}
+  - name: can-four-jaw
+    type: jaws
+    object: can
+    jaws: *gripper
     separation: {above_contact: [0.0, 0.024], step: 0.002}
   - name: tube-four-jaw
     type: jaws

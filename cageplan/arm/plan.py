@@ -11,6 +11,10 @@ The whole-arm grasping paper's Algorithm 2 (and the scissors paper's insertion):
    IK, until the effectors touch the object; every waypoint keeps
    ``s <= caged_max``.
 
+With ``object_from_image: {image, camera, mesh}`` the object's pose comes
+from a picture: the cage (ring or four-pin) is moved to where the picture
+shows its object before planning (:mod:`cageplan.arm.from_image`).
+
 Two modes follow the cage type:
 
 - ``ring`` (scissors): the gripper comes down over the handle holes with its
@@ -53,6 +57,7 @@ PLAN_KEYS = (
     "squeeze_steps",
     "standoff",
     "ik_restarts",
+    "object_from_image",
 )
 
 
@@ -89,6 +94,8 @@ class PlanSettings:
     initial : list of float
         The arm's initial joint values.
     effector_links : list of str
+    object_from_image : ImageSource or None
+        The picture the object's pose comes from (:mod:`cageplan.arm.from_image`).
     """
 
     path: Path
@@ -105,6 +112,7 @@ class PlanSettings:
     ik_restarts: int
     initial: list
     effector_links: list
+    object_from_image: object = None
 
 
 def load_plans(path: Path, results_root: Path) -> list[PlanSettings]:
@@ -174,6 +182,10 @@ def load_plan(path: Path, raw: dict, results_root: Path) -> PlanSettings:
     if not (isinstance(links, list) and links and all(isinstance(x, str) for x in links)):
         problems.add("effector_links", f"must be a list of link names, got {links!r}")
     settings["effector_links"] = links
+    if "object_from_image" in raw:
+        from .from_image import parse_object_from_image
+
+        settings["object_from_image"] = parse_object_from_image(problems, raw["object_from_image"])
     if problems.items:
         raise ConfigError(problems.items, source=str(path))
     return PlanSettings(**settings)
@@ -262,9 +274,20 @@ def run_one(settings: PlanSettings, out_dir: Path, stdout) -> None:
         )
     caged_max = _caged_max(settings, cage, config)
     s_pre = caged_max - settings.margin
+    scene = None
+    if settings.object_from_image is not None:
+        from .from_image import scene_from_image
+
+        scene = scene_from_image(settings.object_from_image, cage)
     planner = {"ring": RingPlan, "four-pin": FourPinPlan}.get(cage.type, EffectorTrackingPlan)
-    phases, notes = planner(robot, cage, settings, s_pre, caged_max).run(initial)
+    family = scene.family if scene is not None else None
+    phases, notes = planner(robot, cage, settings, s_pre, caged_max, family).run(initial)
     trajectory = time_parameterize(robot, np.vstack([p.waypoints for p in phases]))
+    if scene is not None:
+        from .from_image import report
+
+        links = settings.effector_links
+        notes["object_from_image"] = report(scene, robot, trajectory, phases, links, s_pre, out_dir)
     write_trajectory(
         out_dir,
         robot,
@@ -288,13 +311,20 @@ def run_one(settings: PlanSettings, out_dir: Path, stdout) -> None:
         + ", ".join(f"{p.name} {len(p.waypoints)} waypoints in {p.seconds * 1000:.1f} ms" for p in phases)
         + f"; trajectory {trajectory[-1, 0]:.2f} s written to {out_dir}/\n"
     )
+    if scene is not None:
+        stdout.write(
+            f"{cage.name}: object from {settings.object_from_image.image_path.name}: cage moved by "
+            f"({1e3 * scene.motion[0, 3]:.2f}, {1e3 * scene.motion[1, 3]:.2f}) mm, turned {scene.yaw_deg:.2f} deg; "
+            f"annotated picture {notes['object_from_image']['annotated']}\n"
+        )
 
 
 class _Plan:
-    def __init__(self, robot, cage, settings, s_pre, caged_max):
+    def __init__(self, robot, cage, settings, s_pre, caged_max, family=None):
         self.robot, self.cage, self.settings = robot, cage, settings
         self.s_pre, self.caged_max = s_pre, caged_max
-        self.family = cage.family
+        # a scene from a picture brings the cage moved to the detected pose
+        self.family = cage.family if family is None else family
         obstacles = [self.family.object] + list(self.family.environment)
         self.world = RobotWorld(robot, obstacles)
 

@@ -431,6 +431,50 @@ class RotationGrid:
                 ok[test] = np.abs(relative @ self.group[1:].T).max(axis=1) >= limit[test]
         return ok
 
+    def axial_adjacent(
+        self, a: np.ndarray, theta_a: np.ndarray, b: np.ndarray, theta_b: np.ndarray, axis: np.ndarray
+    ) -> np.ndarray:
+        """Whether some turn ``Z_φ`` about ``axis`` makes two cells' balls meet, modulo the symmetry.
+
+        A superset of the pairs ``Z_φ Q_a ∩ Q_b ≠ ∅`` (:mod:`cageplan.proof.symmetry`).
+
+        - S2: the angle between ``Z_φ u`` and ``v`` is smallest, over ``φ``, at the difference of their angles from
+          the axis, ``|α - β|``; with the flip ``u ~ -u`` the angles are folded into ``[0, π/2]`` first
+          (``min(|α - β|, |α + β - π|) = |α' - β'|`` for ``α' = min(α, π - α)``).
+        - SO3: the quaternion of ``Z_φ R`` is ``z_φ q`` with ``z_φ = (cos(φ/2), sin(φ/2) n)``; so
+          ``<z_φ q, p> = cos(φ/2) <q, p> + sin(φ/2) <n q, p>``, whose largest modulus over ``φ`` is
+          ``sqrt(<q, p>² + <n q, p>²)``; it is maximised over the group as in :meth:`adjacent`.
+
+        Parameters
+        ----------
+        a, b : (n, 3) or (n, 4) float
+        theta_a, theta_b : (n,) float
+        axis : (3,) float
+            Unit vector.
+
+        Returns
+        -------
+        adjacent : (n,) bool
+        """
+        if self.kind is RotationKind.NONE:
+            return np.ones(len(a), dtype=bool)
+        reach = theta_a + theta_b + ADJACENCY_MARGIN
+        if self.kind is RotationKind.S2:
+            # angles from the axis by atan2, accurate near the axis (arccos of a rounded cosine is not)
+            da, db = a @ axis, b @ axis
+            if self.flip:
+                da, db = np.abs(da), np.abs(db)
+            alpha = np.arctan2(np.linalg.norm(np.cross(a, axis), axis=1), da)
+            beta = np.arctan2(np.linalg.norm(np.cross(b, axis), axis=1), db)
+            return np.abs(alpha - beta) <= reach
+        n = np.concatenate([[0.0], np.asarray(axis, dtype=np.float64)])
+        turned = quat_multiply(n[None, :], a)  # n q
+        best = np.zeros(len(a))
+        for g in self.group:
+            ag, ng = quat_multiply(a, g[None, :]), quat_multiply(turned, g[None, :])
+            best = np.maximum(best, np.hypot(np.einsum("nk,nk->n", ag, b), np.einsum("nk,nk->n", ng, b)))
+        return best >= np.cos(np.minimum(0.5 * reach, 0.5 * np.pi))
+
     def inner(self, centres: np.ndarray, theta: np.ndarray) -> np.ndarray:
         """Whether each cell's ball lies in the interior of the fundamental domain (SO3 with a symmetry group).
 

@@ -114,6 +114,7 @@ class Classification:
     masks: np.ndarray
     axis: np.ndarray
     uncertainty: np.ndarray
+    depth: np.ndarray
 
 
 #: Split-axis code of a rotation split.
@@ -199,10 +200,9 @@ class Classifier:
             for i in range(0, len(lower), CLASSIFY_CHUNK)
         ]
         if not parts:
-            return Classification(np.zeros(0, np.int8), masks[:0], np.zeros(0, np.int8), np.zeros(0))
-        return Classification(
-            *(np.concatenate([getattr(p, name) for p in parts]) for name in ("status", "masks", "axis", "uncertainty"))
-        )
+            return Classification(np.zeros(0, np.int8), masks[:0], np.zeros(0, np.int8), np.zeros(0), np.zeros(0))
+        names = ("status", "masks", "axis", "uncertainty", "depth")
+        return Classification(*(np.concatenate([getattr(p, name) for p in parts]) for name in names))
 
     def _classify(self, lower, upper, rotations, theta, masks) -> Classification:
         c, rho = self.spheres.centres, self.spheres.radii
@@ -214,6 +214,7 @@ class Classifier:
         new_bits = np.zeros((n, len(self.field), self.words * 64), dtype=bool)
         blocked = np.zeros(n, dtype=bool)
         worst = np.full(n, -np.inf)
+        deepest = np.zeros(n)
         axis = np.zeros(n, dtype=np.int8)
         for k, obstacle in enumerate(self.field.obstacles):
             cell, sphere = np.nonzero(bits[:, k, :])
@@ -227,6 +228,7 @@ class Classifier:
             blocked[cell[above + move < radius - margin]] = True
             active = below - move < radius
             new_bits[cell[active], k, sphere[active]] = True
+            np.maximum.at(deepest, cell[active], (radius - below + move)[active])
             cell, lo, hi, move = cell[active], lo[active], hi[active], move[active]
             spread = 0.5 * (above[active] - below[active]) + move
             # the pair of largest uncertainty of each cell, over the obstacles so far, decides the split axis
@@ -243,4 +245,5 @@ class Classifier:
         status = np.where(blocked, CellStatus.BLOCKED, np.where(free, CellStatus.FREE, CellStatus.MIXED))
         status = status.astype(np.int8)
         packed = np.packbits(new_bits, axis=2, bitorder="little").view(np.uint64)
-        return Classification(status, packed, axis, np.where(free | blocked, 0.0, worst))
+        done = free | blocked
+        return Classification(status, packed, axis, np.where(done, 0.0, worst), np.where(done, 0.0, deepest))

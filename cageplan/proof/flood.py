@@ -54,8 +54,11 @@ import numpy as np
 
 from .cells import ROTATION_UNITS, TRANSLATION_UNITS, RotationGrid, RotationKind, TranslationFrame
 from .classify import ROTATION_AXIS, CellStatus, Classifier
+from .symmetry import AXIS
 
 log = logging.getLogger(__name__)
+import os
+DEPTH = os.environ.get("PROOF_DEPTH") == "1"
 
 #: Initial capacity of the cell arrays (they double when full).
 INITIAL_CAPACITY = 1 << 14
@@ -64,7 +67,7 @@ BATCH_MIN = 256
 #: Share of the pending cells a flood step processes (those nearest the far region first).
 BATCH_SHARE = 0.05
 
-_FIELDS = ("box", "rid", "status", "axis", "uncertainty", "target", "masks", "child", "nchild", "visit", "via")
+_FIELDS = ("box", "rid", "status", "axis", "uncertainty", "depth", "target", "masks", "child", "nchild", "visit", "via")
 _ROTATION_FIELDS = ("facet", "lo", "size", "centre", "theta", "inner", "first", "count")
 
 
@@ -185,8 +188,12 @@ class CellTree:
         start_position,
         start_rotation,
         target: float = np.inf,
+        axial: bool = False,
     ):
         self.frame, self.grid, self.classifier = frame, grid, classifier
+        self.axial = axial
+        #: Integer x of the symmetry axis (the frame's centre): an axial tree's rectangles start there.
+        self.axis_units = TRANSLATION_UNITS // 2
         self.start_position = np.asarray(start_position, dtype=np.float64)
         self.start_facet, self.start_coords = grid.representative(np.asarray(start_rotation, dtype=np.float64))
         full = classifier.full_mask()
@@ -197,6 +204,7 @@ class CellTree:
         self.status = np.zeros(capacity, dtype=np.int8)
         self.axis = np.zeros(capacity, dtype=np.int8)
         self.uncertainty = np.zeros(capacity)
+        self.depth = np.zeros(capacity)
         self.target = np.zeros(capacity)
         self.masks = np.zeros((capacity,) + full.shape, dtype=np.uint64)
         self.child = np.full(capacity, -1, dtype=np.int64)
@@ -212,6 +220,8 @@ class CellTree:
         )
         boxes = np.zeros((n, 6), dtype=np.int64)
         boxes[:, 3:] = TRANSLATION_UNITS
+        if axial:  # the half-plane x >= c_x, y = c_y of the frame (:mod:`cageplan.proof.symmetry`)
+            boxes[:, [0, 1, 4]] = self.axis_units
         self.roots = self._add(boxes, rids, np.broadcast_to(full, (n,) + full.shape))
         self.target[self.roots] = target
 
@@ -270,7 +280,7 @@ class CellTree:
             lower, upper, self.grid.matrices(self._centres(ids)), self.theta(ids), self.masks[ids]
         )
         self.status[ids], self.masks[ids] = result.status, result.masks
-        self.axis[ids], self.uncertainty[ids] = result.axis, result.uncertainty
+        self.axis[ids], self.uncertainty[ids], self.depth[ids] = result.axis, result.uncertainty, result.depth
 
     def reaches(self, ids: np.ndarray, centre: np.ndarray, radius: float) -> np.ndarray:
         """Whether boxes have a point at least ``radius`` from ``centre`` (may reach the far region)."""
@@ -345,7 +355,7 @@ class CellTree:
 
     # -- adjacency --------------------------------------------------------------------------------------------------
     def touching(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Pairwise adjacency test (a superset of touching cells)."""
+        """Pairwise adjacency test (a superset of touching cells; of touching orbits when axial)."""
         box_a, box_b = self.box[a], self.box[b]
         ok = ((box_a[:, :3] <= box_b[:, 3:]) & (box_b[:, :3] <= box_a[:, 3:])).all(axis=1)
         ok &= a != b
@@ -356,14 +366,20 @@ class CellTree:
         ra, rb = self.rid[a[idx]], self.rid[b[idx]]
         test = ra != rb
         if test.any():
-            # many boxes share few rotation cells: test each pair of rotation cells once
-            keys = ra[test] * self.rotations.n + rb[test]
-            unique, inverse = np.unique(keys, return_inverse=True)
-            ra, rb, table = unique // self.rotations.n, unique % self.rotations.n, self.rotations
+            ra, rb, table = ra[test], rb[test], self.rotations
             adjacent = self.grid.adjacent(
                 table.centre[ra], table.theta[ra], table.centre[rb], table.theta[rb], table.inner[ra] & table.inner[rb]
             )
-            ok[idx[test]] = adjacent[inverse]
+            if self.axial:
+                # both rectangles on the axis: their orbits also meet where a turn about it joins the rotation cells
+                on_axis = (box_a[idx[test], 0] == self.axis_units) & (box_b[idx[test], 0] == self.axis_units)
+                turn = on_axis & ~adjacent
+                if turn.any():
+                    adjacent[turn] = self.grid.axial_adjacent(
+                        table.centre[ra[turn]], table.theta[ra[turn]], table.centre[rb[turn]], table.theta[rb[turn]],
+                        AXIS,
+                    )
+            ok[idx[test]] = adjacent
         return ok
 
     def _expand(self, q: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -455,7 +471,11 @@ class CellTree:
             open_ = (status != CellStatus.BLOCKED) & (status != CellStatus.EXCLUDED)
             cells, seed, status = cells[open_], seed[open_], status[open_]
             limit = np.maximum(self.target[cells], min_slack)
-            split = (status == CellStatus.MIXED) & (self.uncertainty[cells] > limit) & self.splittable(cells)
+            if DEPTH:
+                unsettled = (self.depth[cells] > self.target[cells]) & (self.uncertainty[cells] > min_slack)
+            else:
+                unsettled = self.uncertainty[cells] > limit
+            split = (status == CellStatus.MIXED) & unsettled & self.splittable(cells)
             new_cell, new_from = [pool_cell], [pool_from]
 
             # -- split mixed cells: children touching a cell that sent the parent on, or holding the start ----------
@@ -599,7 +619,8 @@ class CellTree:
         around = around[(self.visit[around] == self.passes) & (self.child[around] < 0)]
         refine = around[(self.status[around] == CellStatus.MIXED) & (self.uncertainty[around] > min_slack)]
         refine = refine[self.splittable(refine)]
-        self.target[refine] = np.maximum(min_slack, np.minimum(self.target[refine], self.uncertainty[refine] / ratio))
+        measure = self.depth[refine] if DEPTH else self.uncertainty[refine]
+        self.target[refine] = np.maximum(min_slack, np.minimum(self.target[refine], measure / ratio))
         return len(refine)
 
     def escape_chain(self, cell: int) -> list[int]:

@@ -50,6 +50,7 @@ from .classify import Classifier
 from .flood import CellTree, PassOutcome, PassResult
 from .obstacles import ObstacleField
 from .spheres import DEFAULT_MAX_SPHERES, InnerSpheres, inner_spheres
+from .symmetry import axial_reduction
 
 log = logging.getLogger(__name__)
 
@@ -65,6 +66,8 @@ DEFAULT_LEAKS_PER_PASS = 1
 CENTRAL_BALL_FRACTION = 0.25
 #: Share of the remaining budget the central-ball stage may use when a full stage follows.
 CENTRAL_STAGE_SHARE = 0.3
+#: Share of the remaining budget the axial stage may use (the full stage follows).
+AXIAL_STAGE_SHARE = 0.7
 #: Floods between two searches for a leak of free cells that no refinement can close.
 LEAK_CHECK_EVERY = 8
 #: Free cells near the start tried as the entry of a leak that no refinement can close.
@@ -112,6 +115,9 @@ class ProofSettings:
         ``min_cell``, goes on until the proof is decided).
     central_ball : bool
         Try the rotation-free central ball first (see the module docstring).
+    axial : bool
+        Try the scene's axial cores over a half-plane of positions before the full scene
+        (:mod:`cageplan.proof.symmetry`), when every effector has a core.
     """
 
     min_cell: float | None = None
@@ -123,6 +129,7 @@ class ProofSettings:
     leaks_per_pass: int = DEFAULT_LEAKS_PER_PASS
     leak_floods: int = DEFAULT_LEAK_FLOODS
     central_ball: bool = True
+    axial: bool = True
 
 
 @dataclass(frozen=True)
@@ -154,7 +161,7 @@ class ProofResult:
         Order of the symmetry it quotients out.
     contact_tolerance : float
     stage : str
-        ``central`` (the rotation-free central ball) or ``full``.
+        ``central`` (the rotation-free central ball), ``axial`` (the axial cores over a half-plane) or ``full``.
     message : str
     history : tuple of PassResult
     """
@@ -342,13 +349,34 @@ def prove_cage(
     stages = []
     ball = central_ball(spheres)
     if settings.central_ball and grid.kind is not RotationKind.NONE and ball.radii[0] >= CENTRAL_BALL_FRACTION * L:
-        stages.append(("central", ball, RotationGrid(RotationKind.NONE), CENTRAL_STAGE_SHARE))
-    stages.append(("full", spheres, grid, 1.0))
+        stages.append(("central", ball, RotationGrid(RotationKind.NONE), field, None, CENTRAL_STAGE_SHARE))
+    reduction = axial_reduction(scene, center) if settings.axial else None
+    if reduction is not None:
+        log.info(
+            "proof: axial stage about the vertical through the far centre; cores: kept %s, trimmed %s, left out %s",
+            reduction.kept,
+            reduction.trimmed,
+            reduction.dropped,
+        )
+        stages.append(("axial", spheres, grid, reduction.field, reduction, AXIAL_STAGE_SHARE))
+    stages.append(("full", spheres, grid, field, None, 1.0))
     cells = passes = memory = 0
-    for name, used, stage_grid, share in stages:
+    for name, used, stage_grid, stage_field, stage_reduction, share in stages:
         now = time.perf_counter()
         stage_deadline = now + share * max(0.0, deadline - now)
-        tree = CellTree(frame, stage_grid, Classifier(used, field), position, rotation, target=coarse)
+        if stage_reduction is not None:
+            stage_position, stage_rotation = stage_reduction.start_position, stage_reduction.start_rotation
+        else:
+            stage_position, stage_rotation = position, rotation
+        tree = CellTree(
+            frame,
+            stage_grid,
+            Classifier(used, stage_field),
+            stage_position,
+            stage_rotation,
+            target=coarse,
+            axial=stage_reduction is not None,
+        )
         stage = _attempt(tree, settings, finest, (center, radius), stage_deadline, leak_check)
         cells, passes, memory = cells + tree.size, passes + len(stage.history), max(memory, tree.memory_bytes)
         log.info("proof stage %s: %s, %d cells, %d floods", name, stage.outcome.value, tree.size, len(stage.history))

@@ -82,6 +82,11 @@ REFINED = 2
 CLOSE = 2.0  #: ... and any other within this factor of the best first descent
 PEAK_SEPARATION = 15.0
 
+#: Simplex sizes (pixels) of the restarts of a refined descent, tried while one improves the residual by
+#: more than RESTART_GAIN of it.
+RESTART_STEPS = (0.5, 1.5, 1.5)
+RESTART_GAIN = 0.01
+
 #: Resting poses whose footprint matches the outline (IoU of the yaw scan)
 #: this much worse than the best one's are not refined: a nut lying flat
 #: never looks like one on its side.
@@ -607,8 +612,14 @@ def fit_resting_pose(
         # flip one at a time) on which a simplex can shrink on a step short of the bottom.
         renderer.find_visible(z[0] * pixel, z[1] * pixel, np.degrees(z[2] * pixel / radius), pixels)
         value = cost(z)
-        again = descend(z, 0.5, 0.01)
-        if again[0] < value:
+        # Restarted with a fresh simplex until it stops improving: a collapsed simplex can sit on a
+        # staircase step a degree or two short of the bottom of a smooth valley (a nut at 2 degrees).
+        for step in RESTART_STEPS:
+            again = descend(z, step, 0.01)
+            if again[0] >= value - RESTART_GAIN * value:
+                if again[0] < value:
+                    value, z = again
+                break
             value, z = again
         if best is None or value < best[0]:
             best = (value, z)
