@@ -12,8 +12,9 @@
 # rigidly by e times its draw, the jaws placed e clear of the object) that keeps every jaw's soft part pressing on the
 # object and the rigid cage (an escape query of 4000 checks per draw; the worst draw at the margin again with 16000).
 # For the ball, position_margin_analytic is half the slack of eqs. (5) and (6): 1.5 mm (cageplan/cages/margin.py).
-# The solid cylinder (can), the hollow one (tube), the bottomed one (cup), the dumbbell and the bulb are primitives with a convex
-# decomposition (cageplan/geometry/revolve.py); the paper gives no condition for them. The can, the tube and the cup stand
+# The hollow cylinder (tube), the bottomed one (cup), the dumbbell and the bulb are primitives with a convex
+# decomposition (cageplan/geometry/revolve.py), the solid cylinder (can) one of FCL's; the paper gives no condition
+# for them. The can, the tube and the cup stand
 # upright (the cup open at the top); the dumbbell and the bulb lie along x, and the cylindrical jaws close on the
 # dumbbell's bar between its spheres (opening_ratio 0.25: 8.75 mm from the bar's axis when the posts touch the spheres;
 # its fingers pass 4 mm above and below it, out of reach of their 3 mm soft parts).
