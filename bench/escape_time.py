@@ -3,8 +3,8 @@
 The scene of issue #14: a torus (R 40 mm, r 8 mm) flat on a table, a finger (r 6 mm) through its hole hanging
 from a palm; s is the fingertip height (the tube is 16 mm tall).
 
-- s = 20 mm, 10 seeds: RRT with the probes off (planner and certification only) and with the defaults (probes
-  first). Medians of the whole query and of each part; the certification / planning ratio.
+- s = 20 mm: RRT with the probes off (planner and certification only, 40 seeds) and with the defaults (probes
+  first, 10 seeds). Medians of the whole query and of each part; the certification / planning ratio.
 - s = 17 mm (1 mm to spare), 10 seeds, the defaults: how many seeds give a certified escape within 1 s.
 - s = 12 mm (caged): what a query spends before "no escape found" under a 1 s limit (checks per second).
 
@@ -20,10 +20,12 @@ from cageplan.planning import seed_process
 from cageplan.query import QuerySettings, Verdict, run_query
 
 SEEDS = range(1, 11)
+#: The certification / planning ratio at 20 mm: medians of a few hundredths of a second are noisy over 10 seeds.
+RATIO_SEEDS = range(1, 41)
 
 
-def split(scene, **settings) -> dict:
-    rows = [run_query(scene, QuerySettings(seed=seed, **settings)) for seed in SEEDS]
+def split(scene, seeds=SEEDS, **settings) -> dict:
+    rows = [run_query(scene, QuerySettings(seed=seed, **settings)) for seed in seeds]
     escaped = [r for r in rows if r.verdict is Verdict.ESCAPED]
     return {
         "escaped": f"{len(escaped)}/{len(rows)}",
@@ -42,7 +44,7 @@ def main() -> None:
     figures = {}
     s20 = scenes.torus_finger(0.020, 0.006)
     split(s20, planner="RRT", probes=False)  # warm-up: imports and the shared FCL geometries of this scene
-    planner_only = split(s20, planner="RRT", time_limit=5.0, probes=False)
+    planner_only = split(s20, RATIO_SEEDS, planner="RRT", time_limit=5.0, probes=False)
     planner_only["certify_vs_plan"] = round(planner_only["certify_median_s"] / planner_only["plan_median_s"], 2)
     figures["s20_rrt_no_probes"] = planner_only
     figures["s20_defaults"] = split(s20, time_limit=5.0)
