@@ -31,6 +31,7 @@ changes every gap by at most ``2 e``.
 
 from __future__ import annotations
 
+import enum
 import logging
 import math
 from dataclasses import dataclass, field
@@ -39,6 +40,7 @@ from typing import Callable
 import numpy as np
 
 from ..bisection import bisect_transition, step_until_fails
+from ..errors import GeometryError
 from ..scene import Body, Scene
 
 log = logging.getLogger(__name__)
@@ -52,8 +54,22 @@ MARGIN_SAMPLES, MARGIN_SAMPLES_MAX = 16, 256
 MARGIN_CHECKS = 4000
 #: The worst draw at the margin is queried again with this many times the budget.
 VERIFY_FACTOR = 4
+#: Seconds cap of each escape query that judges a draw (its budget is its checks; the cap only stops a stall).
+QUERY_TIME_LIMIT = 60.0
 #: The search, in scales: first step (then doubling), largest margin looked for, bisection tolerance.
 MARGIN_FIRST_STEP, MARGIN_LIMIT, MARGIN_TOLERANCE = 1.0 / 32.0, 1.0, 1.0 / 256.0
+
+
+class DrawOutcome(enum.Enum):
+    """What one perturbed draw did at one error."""
+
+    HELD = "held"  #: it keeps the cage and the hold
+    LOOSE = "loose"  #: a soft part no longer holds the object
+    ESCAPES = "escapes"  #: the rigid parts no longer cage it (a certified escape, or the planar oracle's proof)
+    UNDECIDED = "undecided"  #: the planar oracle could not tell (counts against)
+    UNREACHABLE = "unreachable"  #: no formation within reach keeps every rigid part that far clear
+    NOT_VERIFIED = "not_verified"  #: an escape query ended otherwise (an invalid start, an uncertified path)
+    CONDITION = "condition"  #: a sufficient condition's slack is used up (the analytic margin)
 
 
 @dataclass(frozen=True)
@@ -107,8 +123,8 @@ class PositionMargin:
         The smallest ``e`` at which a sample failed (the bisection's other end).
     worst : int or None
         The first sample that failed there: the worst sampled perturbation.
-    verdict : str
-        Why it failed there (``escapes``, ``loose`` or ``undecided``; empty when none failed).
+    verdict : DrawOutcome or None
+        Why the worst draw failed there (``None`` when none failed).
     verified : bool or None
         3D: whether the worst draw at the margin also kept the cage against ``VERIFY_FACTOR`` times the budget
         (``None``: not queried).
@@ -119,7 +135,7 @@ class PositionMargin:
     directions: np.ndarray
     failing: float | None = None
     worst: int | None = None
-    verdict: str = ""
+    verdict: DrawOutcome | None = None
     verified: bool | None = None
 
 
@@ -136,14 +152,18 @@ def unit_draws(samples: int, count: int, seed: int, dimension: int) -> np.ndarra
 
 
 def search_margin(
-    judge: Callable[[float, int], str], samples: int, directions: np.ndarray, scale: float, limit: float | None = None
+    judge: Callable[[float, int], DrawOutcome],
+    samples: int,
+    directions: np.ndarray,
+    scale: float,
+    limit: float | None = None,
 ):
-    """Bracket and bisect the largest ``e`` at which ``judge(e, k)`` is ``"held"`` for every sample ``k``.
+    """Bracket and bisect the largest ``e`` at which ``judge(e, k)`` is ``HELD`` for every sample ``k``.
 
     Parameters
     ----------
-    judge : callable (e, k) -> str
-        ``"held"``, or why sample ``k`` fails at error ``e``.
+    judge : callable (e, k) -> DrawOutcome
+        ``HELD``, or why sample ``k`` fails at error ``e``.
     samples : int
     directions : ndarray
         Kept in the result.
@@ -161,7 +181,7 @@ def search_margin(
     def keeps(e: float) -> bool:
         for k in range(samples):
             outcome = judge(e, k)
-            if outcome != "held":
+            if outcome is not DrawOutcome.HELD:
                 record[e] = (k, outcome)
                 return False
         return True
@@ -268,7 +288,7 @@ class MarginScenes:
         family = self.family
         separation = self.separation(e)
         if separation is None:
-            raise ValueError(f"no separation up to {self.limit:.6g} keeps every rigid link {e:.6g} clear")
+            raise GeometryError(f"no separation up to {self.limit:.6g} keeps every rigid link {e:.6g} clear")
         links = self.links(e, k, separation)
         others = tuple(family.effectors_at(separation)[len(links) :])
         return Scene(
@@ -323,28 +343,28 @@ def sampled_position_margin_3d(family, spec: MarginSpec) -> PositionMargin:
     )
     soft = family.soft_layer > 0
 
-    def query(e: float, k: int, checks: int) -> str:
-        settings = QuerySettings(max_checks=checks, time_limit=60.0, seed=spec.seed + k)
+    def query(e: float, k: int, checks: int) -> DrawOutcome:
+        settings = QuerySettings(max_checks=checks, time_limit=QUERY_TIME_LIMIT, seed=spec.seed + k)
         result = run_query(draws.scene(e, k), settings)
         if result.verdict is Verdict.ESCAPED:
-            return "escapes"
-        return "held" if result.verdict is Verdict.NO_ESCAPE_FOUND else result.verdict.value
+            return DrawOutcome.ESCAPES
+        return DrawOutcome.HELD if result.verdict is Verdict.NO_ESCAPE_FOUND else DrawOutcome.NOT_VERIFIED
 
-    def judge(e: float, k: int) -> str:
+    def judge(e: float, k: int) -> DrawOutcome:
         separation = draws.separation(e)
         if separation is None:
-            return "unreachable"  # the effectors cannot back off far enough to tolerate e
+            return DrawOutcome.UNREACHABLE  # the effectors cannot back off far enough to tolerate e
         if soft:
             pressed = group_compressions(draws.links(e, k, separation), draws.probe)
             if min(pressed.values()) <= 0.0:
-                return "loose"
+                return DrawOutcome.LOOSE
         return query(e, k, spec.checks)
 
     result = search_margin(judge, spec.samples, draws.directions, scale, margin_limit(family))
     if result.margin is None:
         return result
     worst = 0 if result.worst is None else result.worst
-    verified = query(result.margin, worst, VERIFY_FACTOR * spec.checks) == "held"
+    verified = query(result.margin, worst, VERIFY_FACTOR * spec.checks) is DrawOutcome.HELD
     if not verified:
         log.warning(
             "position margin %.6g: draw %d escapes with %d checks at the margin",
@@ -366,8 +386,8 @@ def sampled_position_margin_3d(family, spec: MarginSpec) -> PositionMargin:
 def margin_fields(result: PositionMargin, key: str = "position_margin") -> dict:
     """What a summary reports of a sampled margin (``analytic`` entries)."""
     fields = {key: result.margin, "position_margin_samples": result.samples}
-    if result.verdict:
-        fields["position_margin_fails_by"] = result.verdict
+    if result.verdict is not None:
+        fields["position_margin_fails_by"] = result.verdict.value
         fields["position_margin_fails_at"] = result.failing
         fields["position_margin_worst_draw"] = result.worst
     if result.verified is not None:
@@ -394,9 +414,9 @@ def analytic_margin(slack: Callable[[float], float], draws: MarginScenes, scale:
         ``None`` when the conditions fail already at the smallest error.
     """
 
-    def judge(e: float, _k: int) -> str:
+    def judge(e: float, _k: int) -> DrawOutcome:
         separation = draws.separation(e)
-        return "held" if separation is not None and slack(separation) > 2.0 * e else "gap"
+        return DrawOutcome.HELD if separation is not None and slack(separation) > 2.0 * e else DrawOutcome.CONDITION
 
     return search_margin(judge, 1, np.zeros((1, 0, 3)), scale, margin_limit(draws.family)).margin
 

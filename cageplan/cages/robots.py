@@ -48,6 +48,7 @@ from ..scene import Body, CageFamily, centred_object
 from .base import CageParams, build_error, static_bodies
 from .margin import (  # noqa: F401  (MARGIN_TOLERANCE: the search's tolerance in rigid radii, for callers)
     MARGIN_TOLERANCE,
+    DrawOutcome,
     PositionMargin,
     clear_separation,
     margin_fields,
@@ -490,7 +491,7 @@ def sampled_position_margin(family: RobotsFamily, polygon, samples: int, seed: i
     -------
     margin : PositionMargin
     """
-    from ..planar.free_space import Disc, HoldVerdict, PlanarVerdict, planar_escape, soft_hold
+    from ..planar.free_space import Disc, PlanarVerdict, planar_escape, soft_hold
 
     start = family.start
     rigid = family.robot.param("radius")
@@ -498,8 +499,8 @@ def sampled_position_margin(family: RobotsFamily, polygon, samples: int, seed: i
     directions = unit_draws(samples, len(family.anchors), seed, 2)
     placements = {}  # e -> separation: every draw at one error shares its placement
 
-    def judge(e: float, k: int) -> str:
-        """``held``, or why not."""
+    def judge(e: float, k: int) -> DrawOutcome:
+        """``HELD``, or why not."""
         if e not in placements:
             placements[e] = margin_separation(family, polygon, e)
         separation = placements[e]
@@ -507,13 +508,15 @@ def sampled_position_margin(family: RobotsFamily, polygon, samples: int, seed: i
         discs = [Disc((float(c[0]), float(c[1])), rigid) for c in centres]
         if soft is None:
             result = planar_escape(polygon, start, discs, yaw_step=MARGIN_YAW_STEP).lenient.verdict
-            return "held" if result is PlanarVerdict.CAGED else result.value
+            if result is PlanarVerdict.CAGED:
+                return DrawOutcome.HELD
+            return DrawOutcome.ESCAPES if result is PlanarVerdict.ESCAPES else DrawOutcome.UNDECIDED
         softs = [Disc(d.center, soft) for d in discs]
         try:
             result = soft_hold(polygon, start, discs, softs, yaw_step=MARGIN_YAW_STEP).verdict
         except CageplanError:  # within the oracle's rotation error of the start: it cannot judge
-            return "undecided"
-        return "held" if result is HoldVerdict.HELD else result.value
+            return DrawOutcome.UNDECIDED
+        return DrawOutcome(result.value)
 
     return search_margin(judge, samples, directions, rigid)
 
