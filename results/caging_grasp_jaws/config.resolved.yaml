@@ -41,6 +41,11 @@ raw:
         type: torus
         major_radius: 0.02
         minor_radius: 0.007
+    can:
+      primitive:
+        type: cylinder
+        radius: 0.02
+        height: 0.03
     tube:
       primitive:
         type: tube
@@ -100,6 +105,15 @@ raw:
       samples: 16
       seed: 1
       checks: 4000
+    separation:
+      above_contact:
+      - 0.0
+      - 0.024
+      step: 0.002
+  - name: can-four-jaw
+    type: jaws
+    object: can
+    jaws: *id001
     separation:
       above_contact:
       - 0.0
@@ -272,6 +286,42 @@ cages:
     margin: null
     clearance_floor: null
   config_hash: 592e87d416b9ba87
+- name: can-four-jaw
+  type: jaws
+  object: can
+  search: sweep
+  separations:
+  - 0.046000001922
+  - 0.048000001922
+  - 0.050000001922
+  - 0.052000001922
+  - 0.054000001922
+  - 0.056000001922
+  - 0.058000001922
+  - 0.060000001922
+  - 0.062000001922
+  - 0.064000001922
+  - 0.066000001922
+  - 0.068000001922
+  - 0.070000001922
+  tolerance: 0.000375
+  contact_separation: 0.046000001921803625
+  planner:
+    names:
+    - RRT
+    - KPIECE1
+    - RRTConnect
+    time_limit: 30.0
+    checks: 20000
+    trials: 1
+    seed: 1
+    resolution: null
+    probes: true
+  tolerances:
+    contact: null
+    margin: null
+    clearance_floor: null
+  config_hash: 546055881a84c2eb
 - name: tube-four-jaw
   type: jaws
   object: tube
