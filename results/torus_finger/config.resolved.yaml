@@ -162,7 +162,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5389b3b66360705e
+  config_hash: b1ebc99a62b2fc6f
 - name: ring-under-fingertip-bisect
   type: custom
   object: ring
@@ -193,4 +193,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1e623845e6ea2d95
+  config_hash: d6ab4792a3d2df71
