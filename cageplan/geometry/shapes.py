@@ -54,7 +54,11 @@ OBB_HULL_VERTICES = 4000
 #: the exact surface; with tube sections divisible by 4 the mesh's lowest and
 #: highest points are exact, so a torus at z = minor_radius rests exactly on
 #: a table and its vertical thickness is exactly 2 * minor_radius. Between
-#: vertices the mesh is inside the torus by at most r (1 - cos(pi/32)) = 0.5 % r.
+#: vertices the mesh lies inside the torus, by at most
+#: (R + r) (1 - cos(pi/64)) + r (1 - cos(pi/32)) (0.12 % of R + r, plus 0.5 % of r),
+#: except on the hole's side: there its chords across the concave ring reach
+#: into the hole by up to (R - r) (1 - cos(pi/64)) (0.12 % of R - r; 38 µm for
+#: R 40, r 8 mm). Measured against FCL on random poses (session 6).
 TORUS_SECTIONS = (64, 32)
 
 
