@@ -208,7 +208,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6ffcf71567665308
+  config_hash: 91ccdefc59d10a22
 - name: hex_nut-roll20
   type: four-pin
   object: hex_nut
@@ -237,7 +237,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 622f79bebc7d80a4
+  config_hash: 259ff57636570939
 - name: block-roll0
   type: four-pin
   object: block
@@ -266,7 +266,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5c462218bb999e78
+  config_hash: 52c1d469dbb514f0
 - name: block-roll20
   type: four-pin
   object: block
@@ -295,7 +295,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 9281b76f8b5a9615
+  config_hash: db1a02b4af76cd53
 - name: gear-roll0
   type: four-pin
   object: gear
@@ -324,7 +324,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a0eec7cb06b146ba
+  config_hash: 07068fb7c777ad2f
 - name: gear-roll20
   type: four-pin
   object: gear
@@ -353,7 +353,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8789faad2aaa0fdc
+  config_hash: ec513217cdcbda77
 - name: bracket-roll0
   type: four-pin
   object: bracket
@@ -382,7 +382,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: acdfb9e3837d6723
+  config_hash: af8d9bacf4b47548
 - name: bracket-roll20
   type: four-pin
   object: bracket
@@ -411,7 +411,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8afee7fa4e6fd2d6
+  config_hash: 093f7933af07edbc
 - name: piston-roll0
   type: four-pin
   object: piston
@@ -440,4 +440,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1fae98e80bd20882
+  config_hash: 0c0f7614727d441a

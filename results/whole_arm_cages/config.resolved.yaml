@@ -94,7 +94,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c04d8828e258bf97
+  config_hash: a6ecbc73f1c544b8
 - name: tetrahedron-vf-cup-plate
   type: vertex-face
   object: tetrahedron
@@ -128,4 +128,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 04d4f5c69006d5f5
+  config_hash: 5e903d583b2d9202
