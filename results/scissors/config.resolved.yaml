@@ -91,7 +91,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 7079694bdf491759
+  config_hash: a63b4f5f9f28dc3e
 - name: parametric-closed-2-fingers
   type: ring
   object: scissors_closed
@@ -123,7 +123,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2f59a0265082b315
+  config_hash: 0df211050cc8a17b
 - name: ycb-scan-1-finger
   type: ring
   object: ycb_scissors
@@ -157,7 +157,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b57b7f0903bc8cc9
+  config_hash: 48deff869c5cc016
 - name: ycb-scan-2-fingers
   type: ring
   object: ycb_scissors
@@ -191,7 +191,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 7bab381891ee7e99
+  config_hash: 124ea3005dbfda68
 - name: parametric-open-closing
   type: ring
   object: scissors_open
@@ -219,4 +219,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a9259eb5a989a6f6
+  config_hash: f14794ccc1f57bfb
