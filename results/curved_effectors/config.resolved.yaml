@@ -523,7 +523,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a020b87730d9936f
+  config_hash: 344d218b5da525ab
 - name: tetrahedron-vv-1mm
   type: vertex-vertex
   object: tetrahedron
@@ -554,7 +554,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: add64090e734d856
+  config_hash: ea20f6fd4bd1a718
 - name: tetrahedron-vf-1cm
   type: vertex-face
   object: tetrahedron
@@ -585,7 +585,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8aa70044bb79076d
+  config_hash: 7ea77e679a1c081a
 - name: tetrahedron-vf-1mm
   type: vertex-face
   object: tetrahedron
@@ -616,7 +616,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c3148495d6fe471a
+  config_hash: c7aaba8d616db777
 - name: tetrahedron-ee-1cm
   type: edge-edge
   object: tetrahedron
@@ -647,7 +647,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c9c9d55532c76a70
+  config_hash: 806a0dd3194b962f
 - name: tetrahedron-ee-1mm
   type: edge-edge
   object: tetrahedron
@@ -678,7 +678,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: d6c6418d252cba48
+  config_hash: f4ce2121dcaad62f
 - name: box-vv-1cm
   type: vertex-vertex
   object: box
@@ -709,7 +709,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c6e88a5ca998b71f
+  config_hash: 3505edcc2659ed3f
 - name: box-vv-1mm
   type: vertex-vertex
   object: box
@@ -740,7 +740,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 02f1b18a1ebacc4d
+  config_hash: fee81c1e4cd8049d
 - name: cone-vv-1cm
   type: vertex-vertex
   object: cone
@@ -771,7 +771,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: e2a3c02b2675e018
+  config_hash: ca30f9a9e0b4b48d
 - name: cone-vv-1mm
   type: vertex-vertex
   object: cone
@@ -802,7 +802,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8aa93466771e8a14
+  config_hash: aac665a8d454ea73
 - name: cone-vf-1cm
   type: vertex-face
   object: cone
@@ -833,7 +833,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: b7326fd321323457
+  config_hash: 864c2bc8ec2935df
 - name: cone-vf-1mm
   type: vertex-face
   object: cone
@@ -864,7 +864,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2d6e99f4a9c8fbf6
+  config_hash: d6a4aa43bbcb1c9f
 - name: cone_like-vv-1cm
   type: vertex-vertex
   object: cone_like
@@ -895,7 +895,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8f05903ad6cf0f81
+  config_hash: ad85bd36a1ed215d
 - name: cone_like-vv-1mm
   type: vertex-vertex
   object: cone_like
@@ -926,7 +926,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8b9c5a1f2a1af6a6
+  config_hash: 19f392e9fc42b1b3
 - name: cone_like-vf-1cm
   type: vertex-face
   object: cone_like
@@ -957,7 +957,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 3ad16db98ec51d2c
+  config_hash: 2787ffe05d0792be
 - name: cone_like-vf-1mm
   type: vertex-face
   object: cone_like
@@ -988,7 +988,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6badc149fd983d87
+  config_hash: 307d54e10b02982f
 - name: cone_like-ee-1cm
   type: edge-edge
   object: cone_like
@@ -1019,7 +1019,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: faf6cb888ba651f9
+  config_hash: e27ad03535f7889c
 - name: cone_like-ee-1mm
   type: edge-edge
   object: cone_like
@@ -1050,7 +1050,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c615ab5d8de4a7c1
+  config_hash: d275e2119f889b5b
 - name: spindle-vv-1cm
   type: vertex-vertex
   object: spindle
@@ -1081,7 +1081,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a7221444059d3198
+  config_hash: b3bcd5da6658dd56
 - name: spindle-vv-1mm
   type: vertex-vertex
   object: spindle
@@ -1112,7 +1112,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 1b8b77efdbf0b92f
+  config_hash: c9c11845d965a083
 - name: rock-vv-1cm
   type: vertex-vertex
   object: rock
@@ -1143,7 +1143,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 18fdd7a658d8dae8
+  config_hash: 97c70faaccaeb1b2
 - name: rock-vv-1mm
   type: vertex-vertex
   object: rock
@@ -1174,7 +1174,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 6c0147b45323057f
+  config_hash: 5b61918d53c328a1
 - name: rock-vf-1cm
   type: vertex-face
   object: rock
@@ -1205,7 +1205,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 2045e350e80969c9
+  config_hash: 31198ec6c7ba9002
 - name: rock-vf-1mm
   type: vertex-face
   object: rock
@@ -1236,7 +1236,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: db9643bf66930cef
+  config_hash: d40ba253ed7f259d
 - name: rock-ee-1cm
   type: edge-edge
   object: rock
@@ -1267,7 +1267,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c5a5631027862a33
+  config_hash: 97a9f738dc277b3b
 - name: rock-ee-1mm
   type: edge-edge
   object: rock
@@ -1298,7 +1298,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: f71b2e738ecc504f
+  config_hash: 9167f5a8174f2987
 - name: pyramid-vv-1cm
   type: vertex-vertex
   object: pyramid
@@ -1329,7 +1329,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5342a8100e12f512
+  config_hash: f820d7302ea3816d
 - name: pyramid-vv-1mm
   type: vertex-vertex
   object: pyramid
@@ -1360,7 +1360,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5339b6878bab8b97
+  config_hash: 90e8645a15b22cf6
 - name: pyramid-vf-1cm
   type: vertex-face
   object: pyramid
@@ -1391,7 +1391,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 002632555e71bda6
+  config_hash: 942ff4e57db529c1
 - name: pyramid-vf-1mm
   type: vertex-face
   object: pyramid
@@ -1422,7 +1422,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 04120312874a4d4f
+  config_hash: abe3f1469a46ecd6
 - name: spindle-vv-cups-1cm
   type: vertex-vertex
   object: spindle
@@ -1453,7 +1453,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: c0e9512e48b5870b
+  config_hash: abcec5521b116b60
 - name: cone-vf-cup-1cm
   type: vertex-face
   object: cone
@@ -1484,7 +1484,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 7dbcab552483647d
+  config_hash: 2cf50bcaa6321ecc
 - name: spindle-vv-cups-1mm
   type: vertex-vertex
   object: spindle
@@ -1515,7 +1515,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 21e5ae40cf78f4e6
+  config_hash: f95b3c89afdb04e5
 - name: cone-vf-cup-1mm
   type: vertex-face
   object: cone
@@ -1546,7 +1546,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: a6fcd26837c8a63b
+  config_hash: e54aa0100ba3d9c4
 - name: pyramid-vf-cup-1cm
   type: vertex-face
   object: pyramid
@@ -1577,7 +1577,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 0c926a8010ce5024
+  config_hash: 438aa31669010a1d
 - name: pyramid-vf-cup-1mm
   type: vertex-face
   object: pyramid
@@ -1608,7 +1608,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 5a2d9e9a805dfbb3
+  config_hash: 24ee127d0f0e2915
 - name: tetrahedron-ee-long-1cm
   type: edge-edge
   object: tetrahedron
@@ -1639,7 +1639,7 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 94d43df912c8e972
+  config_hash: 30d3d7d7011fc4ce
 - name: tetrahedron-ee-long-1mm
   type: edge-edge
   object: tetrahedron
@@ -1670,4 +1670,4 @@ cages:
     contact: null
     margin: null
     clearance_floor: null
-  config_hash: 8852157dba851135
+  config_hash: 02ec15d09cb0bd4c
