@@ -345,8 +345,19 @@ def run_query(scene: Scene, settings: QuerySettings, tolerances: Tolerances = DE
         certify_began = time.perf_counter()
         shortcut = shortcut_path(outcome.path, world.is_free, L, resolution, center, goal_radius)
         checks += shortcut.checks
-        candidates = [shortcut.path] if len(shortcut.path) == len(outcome.path) else [shortcut.path, outcome.path]
-        for path in candidates:
+
+        def candidates():
+            """The coarse shortcut, then one checked at the planning resolution, then the planner's own path."""
+            nonlocal checks
+            yield shortcut.path
+            fine = shortcut_path(outcome.path, world.is_free, L, resolution, center, goal_radius, coarsening=1.0)
+            checks += fine.checks
+            if not np.array_equal(fine.path, shortcut.path):
+                yield fine.path
+            if not (np.array_equal(outcome.path, shortcut.path) or np.array_equal(outcome.path, fine.path)):
+                yield outcome.path
+
+        for path in candidates():
             certificate = certify_path(path, world.clearance, L, floor, tolerances.max_certify_steps, separations)
             if certificate.certified:
                 break

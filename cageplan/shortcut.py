@@ -4,10 +4,13 @@ A planner's path wanders: RRT joins random extensions. Certification measures
 distances along every segment, so fewer, shorter segments cost fewer
 measurements. From each kept state the shortcut jumps to the farthest later
 state that a straight SE(3) motion (linear translation, slerp rotation, as
-certification interpolates) reaches with every discrete check free, at the
-same resolution the planner checked its own motions. The result is only a
-candidate: it is certified like any path, and the caller falls back to the
-planner's own path if it fails.
+certification interpolates) reaches with every discrete check free, at
+``SHORTCUT_COARSENING`` times the resolution the planner checked its own
+motions. The result is only a candidate: it is certified like any path, and
+the caller falls back to a shortcut checked at the planning resolution and then
+to the planner's own path if it fails, so a coarse check that misses an
+obstacle costs time, never soundness, and no escape the finer shortcut would
+have given is lost.
 """
 
 from __future__ import annotations
@@ -28,6 +31,10 @@ log = logging.getLogger(__name__)
 #: planning resolution: a failed jump costs up to a full segment of checks, and a path of n states tries up to
 #: n (n - 1) / 2 jumps.
 SHORTCUT_CHECK_FACTOR = 4.0
+#: The shortcut checks its jumps this many times coarser than the planning resolution. Measured on the torus at
+#: 20 mm (60 RRT queries each, interleaved): certification / planning 0.91 at 1x, 0.78 at 2x, 0.52 at 4x, where one
+#: shortcut in 60 failed certification and its planned path was certified instead.
+SHORTCUT_COARSENING = 4.0
 
 
 @dataclass(frozen=True)
@@ -71,6 +78,7 @@ def shortcut_path(
     resolution: float,
     center: np.ndarray | None = None,
     goal_radius: float = math.inf,
+    coarsening: float = SHORTCUT_COARSENING,
 ) -> Shortcut:
     """Greedy line-of-sight shortcuts, then turns dropped where the straight moves stay free.
 
@@ -90,10 +98,13 @@ def shortcut_path(
     length_scale : float
         ``L``, the object's radius.
     resolution : float
-        Largest motion of an object point between two checks.
+        The planning resolution: the largest motion of an object point between two of the planner's checks
+        (the shortcut checks ``coarsening`` times coarser).
     center : (3,) float, optional
         Centre of the far region (with ``goal_radius``); no cut without it.
     goal_radius : float
+    coarsening : float
+        How much coarser than ``resolution`` the jumps are checked (``SHORTCUT_COARSENING``; 1: as planned).
 
     Returns
     -------
@@ -101,6 +112,7 @@ def shortcut_path(
     """
     path = np.asarray(path, dtype=np.float64)
     before = path_length(path)
+    resolution = coarsening * resolution
     if center is not None:
         path = _cut_at_far_region(path, np.asarray(center, dtype=np.float64), goal_radius)
     if len(path) < 2:
