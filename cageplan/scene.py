@@ -7,6 +7,7 @@ about its middle and ``radius`` bounds every point's distance to the origin.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -145,6 +146,19 @@ class CageFamily:
 
     def effectors_at(self, separation: float) -> tuple:
         raise NotImplementedError
+
+    def references(self) -> dict:
+        """What the reports show beside the verdicts: ``analytic``, plus what is measured only when asked for.
+
+        A hand's or jaws' position margin runs escape queries, so it is measured here, once, when a summary
+        asks, not when the config is built (:mod:`cageplan.cages.margin`).
+        """
+        return {**self.analytic, **self.measured}
+
+    @functools.cached_property
+    def measured(self) -> dict:
+        """References measured on demand (none by default); cached on the family."""
+        return {}
 
     def probe_axes(self) -> tuple:
         """Directions of the cage worth probing for straight escapes (none beyond the world axes by default)."""

@@ -243,7 +243,7 @@ def summarize(cage, units: str, rows: list[dict]) -> CageSummary:
         margin=max(margins) if margins else 0.0,
         contact_tolerance=max(contacts) if contacts else 0.0,
         resolution=min(resolutions) if resolutions else float("nan"),
-        analytic=dict(cage.family.analytic),
+        analytic=dict(cage.family.references()),
         soft_contact_max=cage.family.soft_contact_max,
         grasp_max=grasp_max,
         soft_holds=holds,

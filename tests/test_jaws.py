@@ -323,16 +323,18 @@ def test_the_example_parses_and_builds():
         ("ball-four-jaw", "ball", "jaws", 4),
         ("cuboid-four-jaw", "cuboid", "jaws", 4),
         ("ring-four-jaw", "ring", "jaws", 4),
+        ("can-four-jaw", "can", "jaws", 4),
         ("tube-four-jaw", "tube", "jaws", 4),
         ("cup-four-jaw", "cup", "jaws", 4),
         ("dumbbell-four-jaw", "dumbbell", "jaws", 4),
         ("bulb-four-jaw", "bulb", "jaws", 4),
     ]
     assert all(c.planner.checks == 20_000 and c.planner.trials == 1 for c in config.cages)
-    ball, cuboid, ring, tube, cup, dumbbell, bulb = (c.family for c in config.cages)
-    for family in (tube, cup):  # the posts touch the outer wall, and their soft parts leave it 6 mm later
+    ball, cuboid, ring, can, tube, cup, dumbbell, bulb = (c.family for c in config.cages)
+    for family in (can, tube, cup):  # the posts touch the outer wall, and their soft parts leave it 6 mm later
         assert family.contact_separation == pytest.approx(2 * (0.02 + 0.003), abs=1e-6)
-        assert family.soft_contact_max == pytest.approx(2 * (0.02 + 0.006), abs=1e-6)
+        # the can is FCL's cylinder, whose distance to the post's cylinder comes from GJK (to about 1e-5 m)
+        assert family.soft_contact_max == pytest.approx(2 * (0.02 + 0.006), abs=2e-5 if family is can else 1e-6)
     # along x: the posts on the spheres' ends (64 mm apart; the bulb's 46), the dumbbell's cylindrical jaws on its bar
     assert dumbbell.contact_separation == pytest.approx(0.064 + 0.006, abs=1e-6)
     assert dumbbell.soft_contact_max == pytest.approx(0.064 + 0.012, abs=1e-6)

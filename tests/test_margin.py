@@ -59,7 +59,7 @@ def test_the_jaws_margin_on_a_ball_has_its_closed_form_and_the_samples_never_fal
     survives errors of e while 6 - 2e > 2e, i.e. up to 1.5 mm (eq. 5 has more slack). No draw within that moves a
     jaw's soft part off the ball (its core is at most 2e < 3 away), so the sampled margin is at least as large."""
     family = family_of(write_config, JAWS, "{samples: 4, seed: 2, checks: 800}")
-    analytic = family.analytic
+    analytic = family.references()
     tolerance = MARGIN_TOLERANCE * 3.0  # the search's tolerance: the soft layer's 3 mm is its scale
     assert 1.5 - tolerance <= analytic["position_margin_analytic"] <= 1.5
     assert analytic["position_margin"] >= analytic["position_margin_analytic"] - tolerance
@@ -79,7 +79,7 @@ def test_the_hand_margin_on_a_torus_is_half_the_slack_of_eq3_and_its_worst_draw_
     family = family_of(write_config, HAND, "{samples: 3, seed: 1, checks: 600}")
     low = family.separation_range()[0]
     assert low == pytest.approx(4.79655, abs=1e-4)
-    analytic = family.analytic
+    analytic = family.references()
     scale = margin_scale(family, low)
     assert scale == 2.0  # half the links' 4 mm thickness
     assert (12.0 - low) / 2 - MARGIN_TOLERANCE * scale <= analytic["position_margin_analytic"] <= (12.0 - low) / 2

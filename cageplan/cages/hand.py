@@ -45,6 +45,7 @@ For a torus the paper's references are reported beside the verdicts:
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 from dataclasses import dataclass, replace
@@ -59,8 +60,9 @@ from ..geometry.transforms import pose_matrix
 from ..scene import Body, CageFamily, centred_object
 from ..schema import _fmt
 from .base import CageParams, build_error, static_bodies
-from .jaws import ObjectProbe, groups_soft_contact_max, world_bounds
-from .margin import QUERY_MARGIN_KEYS, MarginSpec, parse_margin, position_margin_fields
+from .contact import ObjectProbe
+from .jaws import groups_soft_contact_max, world_bounds
+from .margin import QUERY_MARGIN_KEYS, MarginSpec, measured_margin, parse_margin
 
 log = logging.getLogger(__name__)
 
@@ -126,6 +128,13 @@ class HandFamily(CageFamily):
     link_thickness: float = 0.0
     soft_layer: float = 0.0
     palm: Body | None = None
+    margin_spec: MarginSpec | None = None  #: ``margin:``: the position margin, measured when a summary asks
+    margin_slack: object = None  #: the paper's gap slack at a separation, for the analytic margin (a torus)
+
+    @functools.cached_property
+    def measured(self) -> dict:
+        """The position margin's references (:func:`cageplan.cages.margin.measured_margin`)."""
+        return measured_margin(self)
 
     def distances(self, separation: float) -> tuple[float, float]:
         """``(d_tip, D)`` at a separation (:meth:`~cageplan.analytic.hand.HandKinematics.distances`)."""
@@ -324,7 +333,7 @@ class HandCageType:
         analytic = {**analytic, "separation_min": low, "separation_max": high}
         if params.margin is not None:
             slack = _torus_slack(obj, kinematics) if obj.shape.kind == "torus" else None
-            analytic = {**analytic, **position_margin_fields(replace(family, analytic=analytic), params.margin, slack)}
+            family = replace(family, margin_spec=params.margin, margin_slack=slack)
         log.debug(
             "hand %s: palm at z=%.6g, separations %.6g to %.6g, contact at s=%s, %s",
             params.path,
@@ -386,10 +395,10 @@ def _torus_slack(obj, kinematics: HandKinematics):
     Moving each finger by ``e`` changes every distance between tips (and between soft parts) by at most ``2 e``
     (:func:`cageplan.cages.margin.analytic_margin`).
     """
-    diameter = 2.0 * obj.shape.param("minor_radius")
+    return functools.partial(torus_slack, kinematics, 2.0 * obj.shape.param("minor_radius"))
 
-    def slack(separation: float) -> float:
-        d_tip, gap = kinematics.distances(separation)
-        return diameter - (d_tip if kinematics.soft_radius is None else max(d_tip, gap))
 
-    return slack
+def torus_slack(kinematics: HandKinematics, diameter: float, separation: float) -> float:
+    """The smallest slack of eqs. (3) and, with soft parts, (4) at ``separation`` (see :func:`_torus_slack`)."""
+    d_tip, gap = kinematics.distances(separation)
+    return diameter - (d_tip if kinematics.soft_radius is None else max(d_tip, gap))

@@ -65,6 +65,7 @@ conditions.
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 from dataclasses import dataclass, replace
@@ -77,7 +78,8 @@ from ..geometry.transforms import pose_matrix, rpy_to_matrix
 from ..scene import Body, CageFamily, centred_object
 from ..schema import _fmt
 from .base import CageParams, build_error, static_bodies
-from .margin import QUERY_MARGIN_KEYS, MarginSpec, parse_margin, position_margin_fields
+from .contact import ObjectProbe, group_compressions
+from .margin import QUERY_MARGIN_KEYS, MarginSpec, measured_margin, parse_margin
 
 log = logging.getLogger(__name__)
 
@@ -169,6 +171,13 @@ class JawsFamily(CageFamily):
     finger_length: float = 0.0
     opening_ratio: float = 1.0
     palm: Body | None = None
+    margin_spec: MarginSpec | None = None  #: ``margin:``: the position margin, measured when a summary asks
+    margin_slack: object = None  #: the paper's gap slack at a separation, for the analytic margin (a sphere)
+
+    @functools.cached_property
+    def measured(self) -> dict:
+        """The position margin's references (:func:`cageplan.cages.margin.measured_margin`)."""
+        return measured_margin(self)
 
     def links_at(self, separation: float) -> tuple:
         """The jaws' links at separation ``s`` (without the palm).
@@ -326,10 +335,7 @@ class JawsCageType:
         if soft > 0:
             family = replace(family, soft_contact_max=jaws_soft_contact_max(family, contact or 0.0, probe))
         if params.margin is not None:
-            slack = _sphere_slack(obj, family, params)
-            family = replace(
-                family, analytic={**family.analytic, **position_margin_fields(family, params.margin, slack)}
-            )
+            family = replace(family, margin_spec=params.margin, margin_slack=_sphere_slack(obj, family, params))
         log.debug(
             "jaws %s: palm at z=%.6g, fingers at z=%.6g and %.6g, contact at s=%s",
             params.path,
@@ -410,57 +416,6 @@ def _layout(params: JawsParams, base: str, name: str, bottom: float, top: float,
     return float(z_palm), float(z_lower), float(z_upper)
 
 
-class ObjectProbe:
-    """The object's FCL geometry at its start pose, built once, tested against one rigid link at a time.
-
-    The cage's searches (the first touch, the loss of soft contact) test
-    hundreds of separations; building a :class:`~cageplan.world.CollisionWorld`
-    for each would rebuild a mesh object's BVH every time.
-
-    Parameters
-    ----------
-    body : Body
-        The object at its start.
-    """
-
-    def __init__(self, body: Body):
-        import fcl
-
-        from ..world import fcl_geometries, fcl_transform
-
-        self._fcl, self._geometries, self._transform = fcl, fcl_geometries, fcl_transform
-        transform = fcl_transform(body.pose)
-        self._objects = [fcl.CollisionObject(g, transform) for g in fcl_geometries(body.shape)]
-        self._request = fcl.DistanceRequest(enable_signed_distance=False)
-        self._cache: dict = {}
-
-    def _link(self, body: Body) -> list:
-        key = id(body.shape)
-        if key not in self._cache:
-            self._cache[key] = (body.shape, self._geometries(body.shape))  # the shape is held: its id stays unique
-        transform = self._transform(body.pose)
-        return [self._fcl.CollisionObject(g, transform) for g in self._cache[key][1]]
-
-    def overlaps(self, body: Body) -> bool:
-        """Whether the body's rigid shape overlaps the object (touching counts)."""
-        fcl = self._fcl
-        return any(
-            fcl.collide(o, link, fcl.CollisionRequest(), fcl.CollisionResult())
-            for link in self._link(body)
-            for o in self._objects
-        )
-
-    def distance(self, body: Body) -> float:
-        """Distance from the body's rigid shape to the object (0 when they touch or overlap)."""
-        fcl = self._fcl
-        gaps = [
-            fcl.distance(o, link, self._request, fcl.DistanceResult())
-            for link in self._link(body)
-            for o in self._objects
-        ]
-        return float(max(0.0, min(gaps)))
-
-
 def touching(family: JawsFamily, separation: float, probe: ObjectProbe | None = None) -> list:
     """Names of the rigid jaw links (not the palm) that touch or overlap the object at its start at ``separation``."""
     probe = probe or ObjectProbe(family.object)
@@ -504,33 +459,6 @@ def _contact_separation(family: JawsFamily, bounds: np.ndarray, base: str, probe
             f"e.g. {fix}",
         )
     return transition.holds
-
-
-def group_compressions(links, probe: ObjectProbe) -> dict:
-    """Each group's largest soft compression by the object at its start, a group being the links of one jaw or finger.
-
-    A soft layer of thickness ``t`` around a core at distance ``d`` from the
-    object is compressed by ``t - d`` (:mod:`cageplan.soft`); a jaw (or a
-    hand's finger) presses on the object when any of its links does. A
-    link's group is its name up to the first ``_``: ``jaw1_post`` and
-    ``jaw1_upper`` are ``jaw1``, ``finger2_link3`` is ``finger2``.
-
-    Parameters
-    ----------
-    links : sequence of Body
-        With soft layers.
-    probe : ObjectProbe
-
-    Returns
-    -------
-    compressions : dict str -> float
-        Group -> the largest ``t - d`` over its links (positive: it presses).
-    """
-    groups: dict[str, float] = {}
-    for link in links:
-        group = link.name.split("_", 1)[0]
-        groups[group] = max(groups.get(group, -math.inf), link.soft_layer - probe.distance(link))
-    return groups
 
 
 def jaw_compressions(family: JawsFamily, separation: float, probe: ObjectProbe | None = None) -> dict:
@@ -648,15 +576,14 @@ def _sphere_slack(obj, family: JawsFamily, params: JawsParams):
     """
     if obj.shape.kind != "sphere":
         return None
+    return functools.partial(sphere_slack, gripper_of(family, params.soft_radius), 2.0 * obj.shape.param("radius"))
+
+
+def sphere_slack(gripper, diameter: float, separation: float) -> float:
+    """The smallest slack of eqs. (5) and, with soft parts, (6) at ``separation`` (see :func:`_sphere_slack`)."""
     from ..analytic.jaws import corner_gap, soft_gaps, tip_gap
 
-    gripper = gripper_of(family, params.soft_radius)
-    diameter = 2.0 * obj.shape.param("radius")
-
-    def slack(separation: float) -> float:
-        rigid = diameter - max(corner_gap(gripper, separation), tip_gap(gripper, separation))
-        if params.soft_radius is None:
-            return rigid
-        return min(rigid, diameter - min(soft_gaps(gripper, separation)))
-
-    return slack
+    rigid = diameter - max(corner_gap(gripper, separation), tip_gap(gripper, separation))
+    if gripper.soft_radius is None:
+        return rigid
+    return min(rigid, diameter - min(soft_gaps(gripper, separation)))

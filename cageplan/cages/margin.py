@@ -42,6 +42,7 @@ import numpy as np
 from ..bisection import bisect_transition, step_until_fails
 from ..errors import GeometryError
 from ..scene import Body, Scene
+from .contact import ObjectProbe, group_compressions, group_of
 
 log = logging.getLogger(__name__)
 
@@ -241,7 +242,7 @@ def effector_groups(links) -> dict:
     """Link indices by group: a jaw or finger is the links sharing a name up to the first ``_`` (``jaw1_post``)."""
     groups: dict[str, list] = {}
     for index, link in enumerate(links):
-        groups.setdefault(link.name.split("_", 1)[0], []).append(index)
+        groups.setdefault(group_of(link.name), []).append(index)
     return groups
 
 
@@ -303,8 +304,6 @@ class MarginScenes:
 
 def margin_scenes(family, spec: MarginSpec) -> MarginScenes:
     """The 3D draws of a hand or jaws family: one unit-ball shift per effector group."""
-    from .jaws import ObjectProbe
-
     reach = family.separation_range()
     if family.contact_separation is not None:
         base = family.contact_separation
@@ -331,7 +330,6 @@ def sampled_position_margin_3d(family, spec: MarginSpec) -> PositionMargin:
     """
     from ..query import QuerySettings, run_query
     from ..rows import Verdict
-    from .jaws import group_compressions
 
     draws = margin_scenes(family, spec)
     scale = margin_scale(family, draws.base)
@@ -447,3 +445,10 @@ def margin_limit(family) -> float:
 def margin_scale(family, separation: float) -> float:
     """The search's length scale: the soft layer, or half the thinnest rigid link."""
     return max(family.soft_layer, 0.5 * min(link.shape.thinnest_feature() for link in family.links_at(separation)))
+
+
+def measured_margin(family) -> dict:
+    """A hand's or jaws' ``measured`` references: :func:`position_margin_fields` of its ``margin_spec``, if any."""
+    if family.margin_spec is None:
+        return {}
+    return position_margin_fields(family, family.margin_spec, family.margin_slack)
