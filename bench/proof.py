@@ -20,12 +20,30 @@ Rows (``--rows``; the default runs the cheap ones: sphere, torus, torus-low, cub
 - scissors: examples/scissors.yaml ycb-scan-1-finger (the real scan), against analytic_escape_lower (the thinnest
   handle band); target >= 0.6, <= 300 s.
 
-Run: ``python bench/proof.py`` (about 5 minutes of one core), ``python bench/proof.py --rows nut scissors``.
+Run: ``python bench/proof.py`` (about 3 minutes of one core, two of them the cube's unproven 0.994),
+``python bench/proof.py --rows nut scissors`` (about 16 minutes).
+
+Measured (2 cores shared with other jobs, load average 3.5 to 4.6 during the runs):
+
+| row | tightness (target) | time per separation, median / max (target) | cells | memory |
+|---|---|---|---|---|
+| sphere | 0.99 (0.97) | 0.4 / 0.8 s (5 s) | 21857 | 4.5 MB |
+| torus | 0.75 (0.75) | 4.3 / 16.7 s (120 s); axial stage | 241687 | 102.5 MB |
+| torus-low | 0.938 (0.75) | 1.1 / 6.9 s (120 s); axial stage | 89951 | 19.4 MB |
+| cube | 0.988 (0.8) | 0.9 / 120 s (120 s); 0.994 runs out of time | 138523 | 79.6 MB |
+| nut | 0 (0.8) | 122 / 123 s (120 s); budget at 0.8, 0.9, 0.95 | 1621250 | 407 MB |
+| scissors | 0 (0.6) | 2.4 / 2.5 s (300 s); not proven (leak) at 0.6, 0.8 | 34608 | 4.2 MB |
+
+The nut is six-dimensional (a mesh: no symmetry group) and thin everywhere: at 0.8 the first flood (target
+1.2 mm) had split its cells to 0.55 mm boxes and 1.5 degree rotation cells, and 923k cells did not finish it. The
+scissors' 64 inner spheres leave the handle ring open, so free cells join the start to the far region; with 256
+spheres (239 kept) the leak closes, and the 1.6 mm level ran out of 120 s at 2.2M cells and 650 MB.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import sys
 import time
@@ -70,7 +88,7 @@ def rows() -> dict:
     return {
         "sphere": (lambda: (scenes.SPHERE_PIN_THRESHOLD, scenes.sphere_four_pins), (0.95, 0.97, 0.98, 0.99), 0.97, 5),
         "torus": (lambda: (2 * scenes.TORUS_MINOR, scenes.torus_finger), (0.25, 0.5, 0.75), 0.75, 120),
-        "torus-low": (lambda: (2 * scenes.TORUS_MINOR, low_palm_torus), (0.25, 0.5, 0.75), 0.75, 120),
+        "torus-low": (lambda: (2 * scenes.TORUS_MINOR, low_palm_torus), (0.25, 0.5, 0.75, 0.875, 0.9375), 0.75, 120),
         "cube": (lambda: (cube_threshold, cube), (0.925, 0.975, 0.9875, 0.99375), 0.8, 120),
         "nut": (nut, (0.8, 0.9, 0.95), 0.8, 120),
         "scissors": (scissors, (0.6, 0.8), 0.6, 300),
@@ -81,13 +99,16 @@ def run_row(name: str, build, fractions, target: float, seconds: float, scale: f
     threshold, scene_at = build()
     settings = ProofSettings(budget_s=seconds * scale)
     results = []
+    loads = [os.getloadavg()[0]]
     for fraction in fractions:
         began = time.perf_counter()
         result = prove_cage(scene_at(fraction * threshold), settings)
         results.append((fraction, result, time.perf_counter() - began))
+        loads.append(os.getloadavg()[0])
         print(
             f"  {name} at {fraction:.4g} x threshold: {result.outcome.value} ({result.stage}), {result.cells} cells, "
-            f"{result.passes} floods, {result.memory_bytes / 1e6:.1f} MB, {result.time_s:.1f} s",
+            f"{result.passes} floods, {result.memory_bytes / 1e6:.1f} MB, slack {result.slack:.3g}, "
+            f"{result.time_s:.1f} s, load {loads[-1]:.1f}",
             file=sys.stderr,
         )
     proven = [f for f, r, _ in results if r.proven]
@@ -98,6 +119,8 @@ def run_row(name: str, build, fractions, target: float, seconds: float, scale: f
         "tightness": max(proven) if proven else 0.0,
         "target_tightness": target,
         "outcomes": {f"{f:.4g}": r.outcome.value for f, r, _ in results},
+        "stages": {f"{f:.4g}": r.stage for f, r, _ in results},
+        "times_s": {f"{f:.4g}": round(t, 1) for f, _, t in results},
         "time_median_s": round(statistics.median(times), 3),
         "time_max_s": round(max(times), 3),
         "target_time_s": seconds,
@@ -107,6 +130,7 @@ def run_row(name: str, build, fractions, target: float, seconds: float, scale: f
         "slack": results[-1][1].slack,
         "rotation": results[-1][1].rotation,
         "symmetry": results[-1][1].symmetry,
+        "load_average": round(max(loads), 2),
     }
 
 
@@ -121,12 +145,13 @@ def main(argv=None) -> int:
         build, fractions, target, seconds = table[name]
         figures.append(run_row(name, build, fractions, target, seconds, args.budget_scale))
         report("proof", figures[-1])
-    print("\n| row | tightness (target) | time per separation, median / max (target) | cells | memory |")
-    print("|---|---|---|---|---|")
+    print("\n| row | tightness (target) | time per separation, median / max (target) | cells | memory | load |")
+    print("|---|---|---|---|---|---|")
     for f in figures:
         print(
             f"| {f['row']} | {f['tightness']:.3g} ({f['target_tightness']}) | {f['time_median_s']:.1f} / "
-            f"{f['time_max_s']:.1f} s ({f['target_time_s']} s) | {f['cells_max']} | {f['memory_max_mb']} MB |"
+            f"{f['time_max_s']:.1f} s ({f['target_time_s']} s) | {f['cells_max']} | {f['memory_max_mb']} MB | "
+            f"{f['load_average']} |"
         )
     return 0
 

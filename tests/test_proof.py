@@ -388,7 +388,8 @@ def test_blocked_cells_collide_everywhere_and_clear_cells_are_free(scene, below,
     spheres = inner_spheres(shape.offset(-contact))
     from cageplan.proof.obstacles import ObstacleField
 
-    classifier = Classifier(spheres, ObstacleField.from_scene(scene))
+    field = ObstacleField.from_scene(scene)
+    classifier = Classifier(spheres, field)
     grid = rotation_grid_for(shape)
     rng = np.random.default_rng(13)
     n = 400
@@ -420,10 +421,20 @@ def test_blocked_cells_collide_everywhere_and_clear_cells_are_free(scene, below,
                 turn = np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * axis / np.linalg.norm(axis)])
                 q = quat_multiply(turn, quats[k])
                 assert world.clearance(t, q) <= 0.0
+        else:  # no inner sphere reaches deeper into an obstacle than the cell's depth, at any of its poses
+            for _ in range(20):
+                t = rng.uniform(lower[k], upper[k])
+                axis = rng.normal(size=3)
+                angle = rng.uniform(0, theta[k])
+                turn = np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * axis / np.linalg.norm(axis)])
+                points = spheres.centres @ quat_matrices(quat_multiply(turn, quats[k])[None])[0].T + t
+                distance = np.min([obstacle.bounds(points, points)[1] for obstacle in field.obstacles], axis=0)
+                assert (spheres.radii - distance).max() <= result.depth[k] + 1e-12
         h = float(np.linalg.norm(half[k]))
         if world.clearance(centre[k], quats[k]) > h + theta[k] * L:  # the issue's free test implies ours
             assert status is CellStatus.FREE
     assert min(counts[CellStatus.BLOCKED], counts[CellStatus.FREE], counts[CellStatus.MIXED]) > 10, counts
+    assert (result.depth[result.status == CellStatus.MIXED] > 0).all()
 
 
 def test_chords_bound_the_displacement_of_rotated_points():
@@ -460,8 +471,21 @@ def test_the_torus_under_a_fingertip_is_proven_below_its_tube_diameter_and_not_a
     result = prove(low_palm_torus(0.004))
     assert result.outcome is ProofOutcome.PROVEN, result.message
     assert (result.rotation, result.symmetry, result.spheres) == ("s2", 2, 64)  # the axis alone, up to a flip
+    assert result.stage == "axial"  # finger, palm and table have cores about the finger's axis
     above = prove(low_palm_torus(0.024, palm=0.03))  # 1.5 tube diameters: it slips under the tip
     assert above.outcome is ProofOutcome.NOT_PROVEN, above.message
+    assert above.stage == "full"  # the axial stage was decided unproven, so the full one ran too
+
+
+def test_the_torus_under_a_palm_80_mm_up_is_proven_at_half_its_tube_diameter_by_the_axial_stage():
+    # the palm high above leaves the torus free to tilt: five dimensions of poses, four about the finger's axis
+    result = prove(torus_finger(TORUS_MINOR))
+    assert result.outcome is ProofOutcome.PROVEN, result.message
+    assert (result.stage, result.rotation, result.symmetry) == ("axial", "s2", 2)
+    assert result.message.startswith("proven (axial stage): the start's component (")
+    assert result.slack == result.history[-1].motion > 0.0
+    without = prove(torus_finger(TORUS_MINOR), max_cells=50_000, axial=False)
+    assert without.outcome is ProofOutcome.BUDGET_EXHAUSTED and without.stage == "full"
 
 
 def test_the_cube_among_pins_is_proven_when_the_gaps_are_narrower_than_its_width():
@@ -484,7 +508,9 @@ def test_a_box_of_one_millimetre_walls_is_proven():
     # a coarse planner tunnels through these walls (test_known_answers); the proof's blocked cells do not
     result = prove(closed_box(wall=0.001))
     assert result.outcome is ProofOutcome.PROVEN, result.message
-    assert result.slack < 0.001
+    assert result.min_cell < 0.001  # finer than the wall: the wall's cells can be blocked, not counted free
+    # the largest motion within a cell counted free is less than the sphere's radius, which the walls must stop
+    assert 0.0 < result.slack < 0.02
 
 
 def test_a_penetrating_start_is_invalid_and_a_start_in_the_far_region_is_not_proven():
@@ -511,6 +537,7 @@ def test_a_proof_is_deterministic():
 ABOVE = [
     ("sphere", lambda: sphere_four_pins(SPHERE_PIN_THRESHOLD + 0.002), {}),
     ("torus", lambda: low_palm_torus(0.024, palm=0.03), {}),
+    ("torus-palm-80", lambda: torus_finger(2.5 * TORUS_MINOR), {}),  # 1.25 tube diameters, axial stage first
     ("cube", lambda: cube_among_pins(0.003), {"max_cells": 20_000}),
     ("plates", lambda: parallel_plates(0.01), {}),
 ]
@@ -523,3 +550,324 @@ def test_no_separation_is_both_proven_and_escaped(name, build, budget):
     proof = prove(scene, **budget)
     assert escape.verdict is Verdict.ESCAPED  # the scenes are above their thresholds: the oracle certifies it
     assert not (escape.verdict is Verdict.ESCAPED and proof.proven), f"{name}: proven where an escape is certified"
+
+
+# -- axial symmetry: cores, the reduced start, adjacency of orbits ----------------------------------------------------
+def random_points_in_cylinder(rng, body, count: int) -> np.ndarray:
+    """World points uniformly inside a cylinder body."""
+    r, h = body.shape.param("radius"), body.shape.param("height")
+    angle, radius = rng.uniform(0, 2 * np.pi, count), r * np.sqrt(rng.random(count))
+    local = np.column_stack([radius * np.cos(angle), radius * np.sin(angle), rng.uniform(-0.5 * h, 0.5 * h, count)])
+    return local @ body.pose[:3, :3].T + body.pose[:3, 3]
+
+
+TILT = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(0.3), -np.sin(0.3)], [0.0, np.sin(0.3), np.cos(0.3)]])
+HAIR = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(1e-7), -np.sin(1e-7)], [0.0, np.sin(1e-7), np.cos(1e-7)]])
+ON_ITS_SIDE = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])  # local x vertical
+CORES = [
+    # (body, expected core radius and height, or None for no core); the axis is the vertical through the origin
+    ("centred-box", "box", {"extents": [0.3, 0.2, 0.01]}, pose_matrix([0, 0, 0.08]), (0.1, 0.01)),
+    ("offset-box", "box", {"extents": [0.3, 0.2, 0.01]}, pose_matrix([0.04, -0.03, 0.08]), (0.07, 0.01)),
+    ("box-on-its-side", "box", {"extents": [0.02, 0.3, 0.2]}, pose_matrix([0, 0, 0.08], ON_ITS_SIDE), (0.1, 0.02)),
+    ("tilted-box", "box", {"extents": [0.3, 0.2, 0.01]}, pose_matrix([0, 0, 0.08], TILT), None),
+    ("box-beside", "box", {"extents": [0.03, 0.03, 0.01]}, pose_matrix([0.05, 0, 0]), None),
+    ("finger", "cylinder", {"radius": 0.004, "height": 0.07}, pose_matrix([0, 0, 0.045]), "itself"),
+    # only exactly: a body a hair off the axis is not symmetric about it
+    ("finger-a-hair-off", "cylinder", {"radius": 0.004, "height": 0.07}, pose_matrix([1e-9, 0, 0.045]), (0.004, 0.07)),
+    ("finger-a-hair-tilted", "cylinder", {"radius": 0.004, "height": 0.07}, pose_matrix([0, 0, 0.045], HAIR), None),
+    ("offset-cylinder", "cylinder", {"radius": 0.01, "height": 0.05}, pose_matrix([0.006, 0, 0]), (0.004, 0.05)),
+    ("pin", "cylinder", {"radius": 0.005, "height": 0.06}, pose_matrix([0.03, 0, 0.03]), None),
+    ("ring", "torus", {"major_radius": 0.04, "minor_radius": 0.008}, pose_matrix([0, 0, 0.01]), "itself"),
+    ("ball", "sphere", {"radius": 0.01}, pose_matrix([0, 0, 0.02]), "itself"),
+    ("ball-beside", "sphere", {"radius": 0.01}, pose_matrix([0.001, 0, 0.02]), None),
+]
+
+
+@pytest.mark.parametrize("name, kind, params, pose, expected", CORES, ids=[c[0] for c in CORES])
+def test_axial_cores_lie_inside_their_bodies_and_turn_onto_themselves(name, kind, params, pose, expected):
+    from cageplan.proof.symmetry import axial_core
+
+    body = Body(name, Shape.primitive(kind, **params), pose)
+    core = axial_core(body, np.zeros(3))
+    if expected is None:
+        assert core is None
+        return
+    if expected == "itself":
+        assert core is body
+        return
+    assert core.shape.kind == "cylinder" and core.name == f"{name} (axial core)"
+    radius, height = core.shape.param("radius"), core.shape.param("height")
+    assert (radius, height) == pytest.approx(expected, abs=2e-9)
+    assert radius < expected[0]  # never above the analytic core: cut by the rounding margin
+    assert np.allclose(core.pose[:2, 3], 0.0) and np.allclose(core.pose[:3, :3], np.eye(3))  # coaxial
+    rng = np.random.default_rng(21)
+    points = random_points_in_cylinder(rng, core, 2000)
+    local = (points - pose[:3, 3]) @ pose[:3, :3]
+    assert (solid_distance(kind, params, local) <= 1e-12).all()  # inside the body
+    # a point just beyond the core's radius, in the direction where the body is thinnest, leaves the body
+    probe = np.array([[0.0, 0.0, core.pose[2, 3]]])
+    directions = np.column_stack([np.cos(np.linspace(0, 2 * np.pi, 721)), np.sin(np.linspace(0, 2 * np.pi, 721))])
+    beyond = np.repeat(probe, len(directions), axis=0)
+    beyond[:, :2] = (radius + 1e-6) * directions
+    outside = solid_distance(kind, params, (beyond - pose[:3, 3]) @ pose[:3, :3])
+    assert outside.max() > 0.0  # the core is the largest coaxial cylinder of that height
+
+
+def test_the_axial_reduction_of_the_torus_scene_and_of_pins():
+    from cageplan.proof.prove import far_region
+    from cageplan.proof.symmetry import axial_reduction
+
+    scene = torus_finger(0.012)
+    centre, radius = far_region(scene)
+    reduction = axial_reduction(scene, centre, radius)
+    assert (reduction.kept, reduction.trimmed, reduction.dropped) == (("finger",), ("palm", "table"), ())
+    assert [b.kind for b in reduction.field.obstacles] == ["cylinder", "cylinder", "cylinder"]
+    assert np.allclose(reduction.start_position, [centre[0], centre[1], TORUS_MINOR])  # on the axis already
+    assert (reduction.centre, reduction.radius) == (pytest.approx(centre), radius)  # the far centre is on it
+    # pins beside the axis have no core: a reduction would lose the cage
+    assert axial_reduction(sphere_four_pins(0.03), *far_region(sphere_four_pins(0.03))) is None
+    # a finger beside the far centre: its own axis, with the far region widened about it to contain the true one
+    shifted = Body("finger", scene.effectors[0].shape, pose_matrix([0.01, 0.0, 0.0]) @ scene.effectors[0].pose)
+    offset = Scene(scene.object, (shifted, scene.effectors[1]), scene.environment, 0.012)
+    c, r = far_region(offset)
+    assert c[0] == pytest.approx(0.005)  # the mean of the finger's and the palm's centres
+    beside = axial_reduction(offset, c, r)
+    assert beside.centre == pytest.approx([0.01, 0.0, c[2]]) and beside.radius == pytest.approx(r - 0.005)
+    assert beside.kept == ("finger",) and beside.trimmed == ("palm", "table")
+    # a start beside the axis is turned into the half-plane x >= c_x, y = c_y: the same pose, turned about the axis
+    moved = Body("ring", scene.object.shape, pose_matrix([0.003, 0.004, TORUS_MINOR], TILT))
+    turned = axial_reduction(Scene(moved, scene.effectors, scene.environment, 0.012), centre, radius)
+    assert turned.start_position == pytest.approx([centre[0] + 0.005, centre[1], TORUS_MINOR], abs=1e-15)
+    angle = np.arctan2(0.004, 0.003)
+    back = np.array([[np.cos(angle), -np.sin(angle), 0], [np.sin(angle), np.cos(angle), 0], [0, 0, 1]])
+    assert np.allclose(back @ turned.start_rotation, TILT)
+    assert np.allclose(back @ (turned.start_position - centre) + centre, moved.pose[:3, 3])
+
+
+def turn_about_z(angle: float) -> np.ndarray:
+    return np.array([[np.cos(angle), -np.sin(angle), 0.0], [np.sin(angle), np.cos(angle), 0.0], [0.0, 0.0, 1.0]])
+
+
+@pytest.mark.parametrize(
+    "grid, level",
+    [
+        (RotationGrid(RotationKind.S2, flip=True), 3),
+        (RotationGrid(RotationKind.S2, flip=False), 3),
+        (RotationGrid(RotationKind.SO3, group=np.array([[1.0, 0.0, 0.0, 0.0]])), 2),
+        (RotationGrid(RotationKind.SO3, group=octahedral_group()), 4),
+    ],
+    ids=["s2/flip", "s2", "so3", "so3/octahedral"],
+)
+def test_axial_adjacency_joins_every_pair_some_turn_about_the_axis_joins(grid, level):
+    # the closed form of min over the turn must never miss a pair that a dense scan of turns joins
+    rng = np.random.default_rng(22)
+    axis = np.array([0.0, 0.0, 1.0])
+    facets, lo, size = cells_at(grid, level)
+    centres, theta = grid.centres(facets, lo, size)
+    keys = grid.axial_keys(centres, axis)
+    a, b = rng.integers(0, len(facets), 3000), rng.integers(0, len(facets), 3000)
+    fast = grid.axial_adjacent(keys[a], theta[a], keys[b], theta[b], axis)
+    turns = np.linspace(0.0, 2 * np.pi, 721)
+    reach = theta[a] + theta[b]
+    best = np.full(len(a), np.inf)
+    for phi in turns:
+        if grid.kind is RotationKind.S2:
+            turned = centres[a] @ turn_about_z(phi).T
+            best = np.minimum(best, grid.distance(turned, centres[b]))
+        else:
+            z = np.array([np.cos(phi / 2), 0.0, 0.0, np.sin(phi / 2)])
+            best = np.minimum(best, grid.distance(quat_multiply(z[None], centres[a]), centres[b]))
+    slow = best <= reach
+    assert (fast | ~slow).all()  # a superset
+    step = 2 * np.pi / 720  # the scan's resolution: a turn moves a direction by at most this much
+    assert (~fast | (best <= reach + step + 1e-9)).all()  # and no looser than the scan's resolution
+    assert slow.sum() > 100 and (~fast).sum() > 100  # both answers occur
+
+
+@pytest.mark.parametrize(
+    "grid",
+    [RotationGrid(RotationKind.S2, flip=True), RotationGrid(RotationKind.SO3, group=np.array([[1.0, 0, 0, 0]]))],
+    ids=["s2/flip", "so3"],
+)
+def test_the_facet_test_is_exact_and_finer_than_the_balls(grid):
+    rng = np.random.default_rng(23)
+    d, n = grid.dims, 3000
+    # cells of levels 3 to 6 holding a common point: a vertex of the level-7 grid, often on several cells' boundaries
+    vertex = rng.integers(1, 1 << 7, (n, d)) * (ROTATION_UNITS >> 7)
+    levels = rng.integers(3, 7, (2, n))
+    size_a, size_b = ROTATION_UNITS >> levels[0], ROTATION_UNITS >> levels[1]
+    # the cell of each level whose closure holds the vertex: floor, or one below when the vertex is on its low side
+    lo_a = (vertex // size_a[:, None] - rng.integers(0, 2, (n, d)) * (vertex % size_a[:, None] == 0)) * size_a[:, None]
+    lo_b = (vertex // size_b[:, None] - rng.integers(0, 2, (n, d)) * (vertex % size_b[:, None] == 0)) * size_b[:, None]
+    facets, inner = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=bool)
+    decided, meet = grid.facet_adjacent(facets, lo_a, size_a, facets, lo_b, size_b, inner)
+    assert decided.all() and meet.all()  # cells sharing a point are joined
+    ca, ta = grid.centres(facets, lo_a, size_a)
+    cb, tb = grid.centres(facets, lo_b, size_b)
+    assert grid.adjacent(ca, ta, cb, tb).all()  # as the balls' test joins them
+    # random pairs: the exact test joins a subset of what the balls' test joins
+    lo_b = np.clip(lo_a + rng.integers(-3, 4, (n, d)) * size_b[:, None], 0, ROTATION_UNITS - size_b[:, None])
+    lo_b -= lo_b % size_b[:, None]
+    meet = grid.facet_adjacent(facets, lo_a, size_a, facets, lo_b, size_b, inner)[1]
+    cb, tb = grid.centres(facets, lo_b, size_b)
+    balls = grid.adjacent(ca, ta, cb, tb)
+    assert (balls | ~meet).all() and (balls & ~meet).sum() > 50 and meet.sum() > 50
+    other = grid.facet_adjacent(facets, lo_a, size_a, facets + 1, lo_b, size_b, inner)[0]
+    assert not other.any()  # across facets the balls decide
+
+
+def random_tree(scene, axial: bool, splits: int, seed: int):
+    """A cell tree of ``scene`` with ``splits`` rounds of random splits (classification is not needed to split)."""
+    from cageplan.proof.cells import TranslationFrame
+    from cageplan.proof.flood import CellTree
+    from cageplan.proof.obstacles import ObstacleField
+    from cageplan.proof.prove import far_region
+
+    centre, radius = far_region(scene)
+    classifier = Classifier(inner_spheres(scene.object.shape, max_spheres=8), ObstacleField.from_scene(scene))
+    tree = CellTree(
+        TranslationFrame(centre, radius),
+        rotation_grid_for(scene.object.shape),
+        classifier,
+        [centre[0], centre[1], centre[2]],
+        np.eye(3),
+        axial=axial,
+    )
+    rng = np.random.default_rng(seed)
+    for _ in range(splits):
+        leaves = np.flatnonzero(tree.child[: tree.size] < 0)
+        leaves = leaves[tree.status[leaves] != CellStatus.EXCLUDED]
+        chosen = rng.choice(leaves, min(len(leaves), 40), replace=False)
+        tree.axis[chosen] = rng.integers(0, 4, len(chosen))
+        tree.split(np.sort(chosen))
+        yield tree, rng
+
+
+def passing(tree, query: int) -> set:
+    """Every leaf that passes the adjacency test with ``query``: neighbours can be no more than these."""
+    leaves = np.flatnonzero(tree.child[: tree.size] < 0)
+    ok = tree.touching(np.full(len(leaves), query), leaves)
+    return set(leaves[ok].tolist())
+
+
+def s2_boundary_points(grid, facet: int, lo: np.ndarray, size: int, step: int) -> np.ndarray:
+    """Unnormalised points (exact floats) on the closed boundary of an S2 cell, every ``step`` units."""
+    k = np.arange(0, size + 1, step)
+    edges = np.concatenate(
+        [
+            np.column_stack([lo[0] + k, np.full(len(k), lo[1])]),
+            np.column_stack([lo[0] + k, np.full(len(k), lo[1] + size)]),
+            np.column_stack([np.full(len(k), lo[0]), lo[1] + k]),
+            np.column_stack([np.full(len(k), lo[0] + size), lo[1] + k]),
+        ]
+    )
+    return grid.facet_points(np.full(len(edges), facet), -1.0 + 2.0 * edges / ROTATION_UNITS)
+
+
+def s2_holds(grid, facet: int, lo: np.ndarray, size: int, points: np.ndarray) -> bool:
+    """Whether the closed cell holds one of the points (modulo the flip): exact for points on the cube's surface."""
+    axis, sign = facet % 3, (1.0 if facet < 3 else -1.0)
+    candidates = [points, -points] if grid.flip else [points]
+    for p in candidates:
+        on = p[:, axis] == sign  # the point lies on this facet's square
+        units = (np.delete(p[on], axis, axis=1) * sign + 1.0) * 0.5 * ROTATION_UNITS
+        if ((units >= lo) & (units <= lo + size)).all(axis=1).any():
+            return True
+    return False
+
+
+def certainly_touching(tree, query: int) -> set:
+    """Leaves whose closure certainly meets the query's (orbits' closures, for an axial tree): a brute force over
+    every leaf, exact for boxes and for S2 cells (boundary points on the cube), the same facet only for SO3.
+
+    Two closed cells meet iff a boundary point of one lies in the other (if neither boundary meets the other cell,
+    one lies inside the other, whose boundary then lies in it), and the cells' intersections have dyadic ends, which
+    the boundary points every ``min(size)`` units hit. Modulo a turn about the axis, S2 cells on the axis meet where
+    the ranges of their angles from the axis overlap; the ranges over sampled boundary points are inside the true
+    ones, so overlapping sampled ranges certainly overlap.
+    """
+    leaves = np.flatnonzero((tree.child[: tree.size] < 0) & (tree.status[: tree.size] != CellStatus.EXCLUDED))
+    leaves = leaves[leaves != query]
+    box_q, boxes = tree.box[query], tree.box[leaves]
+    near = ((boxes[:, :3] <= box_q[3:]) & (box_q[:3] <= boxes[:, 3:])).all(axis=1)
+    table, grid, out = tree.rotations, tree.grid, set()
+    rq = tree.rid[query]
+
+    def cell(r):
+        return int(table.facet[r]), table.lo[r, : grid.dims], int(table.size[r])
+
+    def angles(r):
+        if grid.kind is not RotationKind.S2:
+            return None
+        f, lo, size = cell(r)
+        points = s2_boundary_points(grid, f, lo, size, max(size // 16, 1))
+        points = points / np.linalg.norm(points, axis=1, keepdims=True)
+        folded = np.abs(points[:, 2]) if grid.flip else points[:, 2]
+        alpha = np.arccos(np.clip(folded, -1.0, 1.0))
+        return alpha.min(), alpha.max()
+
+    on_axis_q = tree.axial and box_q[0] == tree.axis_units
+    range_q = angles(rq) if on_axis_q else None
+    for leaf in leaves[near]:
+        r = tree.rid[leaf]
+        if grid.kind is RotationKind.NONE or r == rq:
+            out.add(int(leaf))
+            continue
+        fq, lq, sq = cell(rq)
+        fl, ll, sl = cell(r)
+        meet = fq == fl and ((lq <= ll + sl) & (ll <= lq + sq)).all()
+        if not meet and grid.kind is RotationKind.S2:
+            step = min(sq, sl)
+            meet = s2_holds(grid, fl, ll, sl, s2_boundary_points(grid, fq, lq, sq, step)) or s2_holds(
+                grid, fq, lq, sq, s2_boundary_points(grid, fl, ll, sl, step)
+            )
+        if not meet and on_axis_q and tree.box[leaf, 0] == tree.axis_units and range_q is not None:
+            lo_l, hi_l = angles(r)
+            meet = lo_l <= range_q[1] and range_q[0] <= hi_l
+        if meet:
+            out.add(int(leaf))
+    return out
+
+
+def check_neighbours(tree, queries) -> None:
+    q, n = tree.neighbours(queries)
+    for query in queries:
+        found = set(n[q == query].tolist())
+        assert certainly_touching(tree, query) <= found <= passing(tree, query)
+
+
+@pytest.mark.parametrize(
+    "build, axial",
+    [
+        (lambda: low_palm_torus(0.004), True),
+        (lambda: low_palm_torus(0.004), False),
+        (lambda: cube_among_pins(0.0), False),
+    ],
+    ids=["s2-axial", "s2", "so3"],
+)
+def test_neighbours_hold_every_touching_leaf_after_splits_from_remembered_lists(build, axial):
+    from cageplan.proof import flood
+
+    for round_, (tree, rng) in enumerate(random_tree(build(), axial, 14, seed=24)):
+        if round_ % 3:
+            continue
+        leaves = np.flatnonzero((tree.child[: tree.size] < 0) & (tree.status[: tree.size] != CellStatus.EXCLUDED))
+        queries = np.sort(rng.choice(leaves, min(len(leaves), 12), replace=False))
+        check_neighbours(tree, queries)  # from the remembered lists of earlier rounds where cells have them
+    # the same after the lists are compacted, and after the store is full and everything is forgotten
+    leaves = np.flatnonzero((tree.child[: tree.size] < 0) & (tree.status[: tree.size] != CellStatus.EXCLUDED))
+    queries = np.sort(rng.choice(leaves, 12, replace=False))  # leaves now (the last round split some)
+    tree._compact()
+    check_neighbours(tree, queries)
+    limit = flood.NEIGHBOUR_STORE_LIMIT
+    flood.NEIGHBOUR_STORE_LIMIT = 16
+    tree.nb_store = tree.nb_store[: tree.nb_used].copy()  # full: the next lists need room
+    try:
+        q, n = tree.neighbours(queries)
+        assert tree.nb_used == len(n)  # everything else forgotten
+        check_neighbours(tree, queries)
+    finally:
+        flood.NEIGHBOUR_STORE_LIMIT = limit
+    if axial:  # the turn about the axis joins cells on it whose rotation cells are apart
+        on_axis = leaves[tree.box[leaves, 0] == tree.axis_units]
+        assert len(on_axis) > 10

@@ -39,4 +39,4 @@ def test_two_parallel_plates_are_never_proven():
 def test_a_sphere_inside_a_closed_box_of_one_millimetre_walls_is_proven():
     result = prove(scenes.closed_box(wall=0.001))
     assert result.outcome is ProofOutcome.PROVEN, result.message
-    assert result.slack < 0.001  # finer than the wall: the wall's cells are blocked, not counted free
+    assert result.min_cell < 0.001  # finer than the wall: the wall's cells can be blocked, not counted free

@@ -8,6 +8,7 @@ never reaches the escape query's far region. The modules:
 - :mod:`~cageplan.proof.cells`: rotation grids (cube-on-S², cube-on-S³, symmetry quotients) and translation boxes;
 - :mod:`~cageplan.proof.obstacles`: distance bounds from boxes of points to the obstacles;
 - :mod:`~cageplan.proof.classify`: the blocked / free / mixed test and its soundness;
+- :mod:`~cageplan.proof.symmetry`: axial cores of a scene, for a proof over a half-plane of positions;
 - :mod:`~cageplan.proof.flood`: adaptive cells and the lazy flood from the start;
 - :mod:`~cageplan.proof.prove`: the entry point, settings and result.
 """

@@ -431,8 +431,74 @@ class RotationGrid:
                 ok[test] = np.abs(relative @ self.group[1:].T).max(axis=1) >= limit[test]
         return ok
 
+    def facet_adjacent(
+        self,
+        facet_a: np.ndarray,
+        lo_a: np.ndarray,
+        size_a: np.ndarray,
+        facet_b: np.ndarray,
+        lo_b: np.ndarray,
+        size_b: np.ndarray,
+        inner: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The exact test for pairs of cells on one facet, where it applies.
+
+        The radial projection is one-to-one on a facet, so two cells of one facet meet on the sphere iff their
+        closed integer boxes meet. Modulo the symmetry that is also when they meet as orientations, if no
+        symmetry maps a point of the facet to another point of it: true for ``u ~ -u`` and ``q ~ -q`` (the image
+        has the facet's fixed component negated), and for a group when both balls lie inside the fundamental
+        domain (``inner``: then only the identity joins them, see :meth:`adjacent`). Elsewhere
+        :meth:`adjacent`'s ball test decides.
+
+        Parameters
+        ----------
+        facet_a, facet_b : (n,) int
+        lo_a, lo_b : (n, d) int
+        size_a, size_b : (n,) int
+        inner : (n,) bool
+
+        Returns
+        -------
+        decided : (n,) bool
+            Pairs the exact test applies to.
+        adjacent : (n,) bool
+            Its answer (meaningful where decided).
+        """
+        decided = facet_a == facet_b
+        if self.kind is RotationKind.SO3 and len(self.group) > 1:
+            decided &= inner
+        meet = np.ones(len(facet_a), dtype=bool)
+        for k in range(self.dims):
+            meet &= lo_a[:, k] <= lo_b[:, k] + size_b
+            meet &= lo_b[:, k] <= lo_a[:, k] + size_a
+        return decided, meet
+
+    def axial_keys(self, centres: np.ndarray, axis: np.ndarray) -> np.ndarray:
+        """What :meth:`axial_adjacent` compares, per cell: the angle from the axis (S2, folded by the flip), the
+        quaternion (SO3), nothing (none).
+
+        Parameters
+        ----------
+        centres : (n, 3) or (n, 4) float
+        axis : (3,) float
+            Unit vector.
+
+        Returns
+        -------
+        keys : (n, 1) or (n, 4) float
+        """
+        if self.kind is RotationKind.NONE:
+            return np.zeros((len(centres), 1))
+        if self.kind is RotationKind.SO3:
+            return np.asarray(centres, dtype=np.float64)
+        along = centres @ axis
+        if self.flip:
+            along = np.abs(along)
+        # atan2 is accurate near the axis, where an arccos of a rounded cosine is not
+        return np.arctan2(np.linalg.norm(np.cross(centres, axis), axis=1), along)[:, None]
+
     def axial_adjacent(
-        self, a: np.ndarray, theta_a: np.ndarray, b: np.ndarray, theta_b: np.ndarray, axis: np.ndarray
+        self, key_a: np.ndarray, theta_a: np.ndarray, key_b: np.ndarray, theta_b: np.ndarray, axis: np.ndarray
     ) -> np.ndarray:
         """Whether some turn ``Z_φ`` about ``axis`` makes two cells' balls meet, modulo the symmetry.
 
@@ -447,7 +513,8 @@ class RotationGrid:
 
         Parameters
         ----------
-        a, b : (n, 3) or (n, 4) float
+        key_a, key_b : (n, k) float
+            :meth:`axial_keys` of the cells.
         theta_a, theta_b : (n,) float
         axis : (3,) float
             Unit vector.
@@ -457,22 +524,16 @@ class RotationGrid:
         adjacent : (n,) bool
         """
         if self.kind is RotationKind.NONE:
-            return np.ones(len(a), dtype=bool)
+            return np.ones(len(key_a), dtype=bool)
         reach = theta_a + theta_b + ADJACENCY_MARGIN
         if self.kind is RotationKind.S2:
-            # angles from the axis by atan2, accurate near the axis (arccos of a rounded cosine is not)
-            da, db = a @ axis, b @ axis
-            if self.flip:
-                da, db = np.abs(da), np.abs(db)
-            alpha = np.arctan2(np.linalg.norm(np.cross(a, axis), axis=1), da)
-            beta = np.arctan2(np.linalg.norm(np.cross(b, axis), axis=1), db)
-            return np.abs(alpha - beta) <= reach
+            return np.abs(key_a[:, 0] - key_b[:, 0]) <= reach
         n = np.concatenate([[0.0], np.asarray(axis, dtype=np.float64)])
-        turned = quat_multiply(n[None, :], a)  # n q
-        best = np.zeros(len(a))
+        turned = quat_multiply(n[None, :], key_a)  # n q
+        best = np.zeros(len(key_a))
         for g in self.group:
-            ag, ng = quat_multiply(a, g[None, :]), quat_multiply(turned, g[None, :])
-            best = np.maximum(best, np.hypot(np.einsum("nk,nk->n", ag, b), np.einsum("nk,nk->n", ng, b)))
+            ag, ng = quat_multiply(key_a, g[None, :]), quat_multiply(turned, g[None, :])
+            best = np.maximum(best, np.hypot(np.einsum("nk,nk->n", ag, key_b), np.einsum("nk,nk->n", ng, key_b)))
         return best >= np.cos(np.minimum(0.5 * reach, 0.5 * np.pi))
 
     def inner(self, centres: np.ndarray, theta: np.ndarray) -> np.ndarray:

@@ -49,11 +49,20 @@ over-approximation.
 
 Mixed
 -----
-Anything else. Split (:class:`Classification` says where: the axis or the
-rotation split that most reduces the uncertainty of the sphere-obstacle pair
-of largest uncertainty) until its uncertainty, the largest half-range of a
-pair's distance bound over the cell plus its rotation term, is below the
-cell's target; at the minimum size it counts as free.
+Anything else. Two numbers say how far from final a mixed cell is
+(:mod:`cageplan.proof.flood` decides): its *depth*
+``max_i,K (ρ_i - min_{p in P_i} dist(p, K) + m_i)`` over the pairs that may
+still block, which bounds how far any inner sphere reaches into any obstacle
+at any pose of the cell (the sphere's centre stays within ``m_i`` of ``P_i``,
+and distance is 1-Lipschitz), and its *uncertainty*, the largest half-range
+of a pair's distance bound over the cell plus its rotation term. Where to
+split (:class:`Classification`): the axis or the rotation split that most
+reduces the uncertainty of the pair of largest uncertainty. Measured on the
+torus under a fingertip at 0.75 of its threshold (axial stage, 4D): this rule
+proved it with 242k cells; weighting the rotation option by 0.7 (rotation
+first) exhausted 120 s at 287k cells in the first flood, by 1.4 (translation
+first) took 475k cells, and splitting rotation exactly when its term exceeds
+the translational spread took 246k.
 """
 
 from __future__ import annotations
@@ -107,7 +116,10 @@ class Classification:
         uncertainty (the box's extents weighted by that obstacle's distance gradient, against the rotation term).
     uncertainty : (n,) float
         Largest half-range of a pair's distance bound over the cell, rotation included:
-        ``(max - min) / 2 + m_i`` over the pairs that may still block.
+        ``(max - min) / 2 + m_i`` over the pairs that may still block (0 for blocked and free cells).
+    depth : (n,) float
+        Largest ``ρ_i - min + m_i`` over the pairs that may still block: no inner sphere reaches deeper than this
+        into an obstacle at any pose of the cell (0 for blocked and free cells).
     """
 
     status: np.ndarray
@@ -228,7 +240,11 @@ class Classifier:
             blocked[cell[above + move < radius - margin]] = True
             active = below - move < radius
             new_bits[cell[active], k, sphere[active]] = True
-            np.maximum.at(deepest, cell[active], (radius - below + move)[active])
+            owners = cell[active]
+            if len(owners):  # np.nonzero keeps the cells sorted: reduce each cell's run of pairs
+                starts = np.flatnonzero(np.concatenate([[True], owners[1:] != owners[:-1]]))
+                reach_in = np.maximum.reduceat((radius - below + move)[active], starts)
+                deepest[owners[starts]] = np.maximum(deepest[owners[starts]], reach_in)
             cell, lo, hi, move = cell[active], lo[active], hi[active], move[active]
             spread = 0.5 * (above[active] - below[active]) + move
             # the pair of largest uncertainty of each cell, over the obstacles so far, decides the split axis

@@ -10,25 +10,31 @@ object eroded by the contact tolerance δ) with positive clearance leaves, so
 no certified escape exists. Otherwise the answer is "not proven", never
 "escapes".
 
-Refinement: every cell has a target (mixed cells are split until their
-uncertainty is below it). The targets go from coarse to ``min_cell``, halving
-at each level; at each level a flood runs, and when it reaches the far region
-the mixed cells on the chain of cells it went through, and around that chain,
-also get half their uncertainty as their target (refinement guided by the
-counterexample). Every classification and split is kept from one flood to the
-next. At the last level floods repeat until one closes (proven), until a leak
-runs through cells that no flood will split (not proven), or until the budget
-is spent. Measured on the sphere among pins and the torus under a low palm,
-one leak-guided flood per level was faster than three, and than leak-guided
-refinement from a single coarse level (which needed fifty floods for the
-torus where the schedule needs three).
+Refinement: every cell has a depth target (a mixed cell is split until its
+parts are blocked or no deeper than it, :mod:`cageplan.proof.flood`). The
+targets go from coarse to ``min_cell``, halving at each level; at each level a
+flood runs, and when it reaches the far region the mixed cells on the chain of
+cells it went through, and around that chain, also get half their depth as
+their target (refinement guided by the counterexample). Every classification
+and split is kept from one flood to the next. At the last level floods repeat
+until one closes (proven), until a leak runs through cells that no flood will
+split (not proven), or until the budget is spent. Measured on the sphere among
+pins and the torus under a low palm, one leak-guided flood per level was
+faster than three, and than leak-guided refinement from a single coarse level
+(which needed fifty floods for the torus where the schedule needs three); on
+the torus under a fingertip at 0.75 of its threshold, leak-guided floods at the
+coarsest level took 30 floods and 544k cells where the schedule took 2 floods
+and 242k cells.
 
 Stages: any subset of the inner spheres gives a sound proof, and a ball
 ``B(c, ρ)`` inside the object contains, at every orientation, the ball of
 radius ``ρ - |c|`` about the centre. The first stage uses that one central ball
 (the largest such) with no rotation cells at all: a cube among pins is then
-a three-dimensional problem. Only if it fails does the second stage use every
-inner sphere and the rotation grid of the object's symmetry.
+a three-dimensional problem. Then, when every effector has an axial core
+(:mod:`cageplan.proof.symmetry`), the axial stage proves the cage of the cores
+over a half-plane of positions: one dimension fewer (the torus under a
+fingertip: 4 instead of 5). The full stage (every inner sphere, the rotation
+grid of the object's symmetry, all of space) runs when neither decided.
 """
 
 from __future__ import annotations
@@ -66,8 +72,10 @@ DEFAULT_LEAKS_PER_PASS = 1
 CENTRAL_BALL_FRACTION = 0.25
 #: Share of the remaining budget the central-ball stage may use when a full stage follows.
 CENTRAL_STAGE_SHARE = 0.3
-#: Share of the remaining budget the axial stage may use (the full stage follows).
-AXIAL_STAGE_SHARE = 0.7
+#: Share of the remaining budget the axial stage may use: all of it. The full stage follows only when the axial one
+#: is decided unproven with time left (a core lost what cages): when the axial stage runs out of budget, the full
+#: stage, one dimension more, was never seen to do better (torus under a fingertip).
+AXIAL_STAGE_SHARE = 1.0
 #: Floods between two searches for a leak of free cells that no refinement can close.
 LEAK_CHECK_EVERY = 8
 #: Free cells near the start tried as the entry of a leak that no refinement can close.
@@ -140,8 +148,9 @@ class ProofResult:
     ----------
     outcome : ProofOutcome
     slack : float
-        The minimum cell size used: every mixed cell counted as free had an uncertainty at most this (the
-        ``h + θ L`` of the issue bounds it from above for a cube-shaped cell).
+        The largest ``h + 2 sin(θ/2) L <= h + θ L`` over the mixed cells the deciding flood counted as free
+        (``h`` a box's half-diagonal, ``θ`` its rotation cell's radius, ``L`` the object radius): how far an object
+        point can move within the coarsest such cell. 0 when it counted none.
     cells : int
         Cells created (all stages).
     visited : int
@@ -160,6 +169,8 @@ class ProofResult:
     symmetry : int
         Order of the symmetry it quotients out.
     contact_tolerance : float
+    min_cell : float
+        The minimum cell size used (:attr:`ProofSettings.min_cell`, resolved).
     stage : str
         ``central`` (the rotation-free central ball), ``axial`` (the axial cores over a half-plane) or ``full``.
     message : str
@@ -178,6 +189,7 @@ class ProofResult:
     rotation: str = ""
     symmetry: int = 1
     contact_tolerance: float = 0.0
+    min_cell: float = 0.0
     stage: str = ""
     message: str = ""
     history: tuple = ()
@@ -282,7 +294,7 @@ def _attempt(tree: CellTree, settings: ProofSettings, finest: float, goal, deadl
             if tree.focus(result.escapes, finest) == 0:
                 # the leak runs through cells no flood will split: every later flood finds it again
                 return _Stage(ProofOutcome.NOT_PROVEN, tree, tuple(history), False)
-            if len(history) % LEAK_CHECK_EVERY == 0 and leak_check(tree, deadline):
+            if len(history) % LEAK_CHECK_EVERY == 0 and leak_check(tree, deadline, goal):
                 return _Stage(ProofOutcome.NOT_PROVEN, tree, tuple(history), True)
     return _Stage(ProofOutcome.NOT_PROVEN, tree, tuple(history), False)
 
@@ -313,7 +325,7 @@ def prove_cage(
     start = check_start(world, scene.object.name)
     grid = rotation_grid_for(scene.object.shape)
     finest = settings.min_cell if settings.min_cell is not None else DEFAULT_MIN_CELL * L
-    common = dict(contact_tolerance=contact, slack=finest)
+    common = dict(contact_tolerance=contact, min_cell=finest)
 
     def before_any_cell(outcome: ProofOutcome, message: str) -> ProofResult:
         """A result decided before the first cell: nothing was built."""
@@ -326,6 +338,7 @@ def prove_cage(
             time_s=time.perf_counter() - began,
             message=message,
             rotation=grid.kind.value,
+            slack=0.0,
             **common,
         )
 
@@ -340,20 +353,21 @@ def prove_cage(
     except GeometryError as error:  # nothing to block with: the proof cannot start, which proves nothing
         return before_any_cell(ProofOutcome.NOT_PROVEN, f"not proven: no inner spheres ({error})")
     field = ObstacleField.from_scene(scene)
-    frame = TranslationFrame(np.asarray(center, dtype=np.float64), radius * (1.0 + ROOT_MARGIN))
     coarse = max(settings.coarse_cell if settings.coarse_cell is not None else COARSE_CELL * L, finest)
 
-    def leak_check(tree, stage_deadline):
-        return _leaks_for_good(tree, world, start, center, radius, stage_deadline, resolved, L)
+    def leak_check(tree, stage_deadline, goal):
+        return _leaks_for_good(tree, world, start, *goal, stage_deadline, resolved, L)
 
     stages = []
     ball = central_ball(spheres)
     if settings.central_ball and grid.kind is not RotationKind.NONE and ball.radii[0] >= CENTRAL_BALL_FRACTION * L:
         stages.append(("central", ball, RotationGrid(RotationKind.NONE), field, None, CENTRAL_STAGE_SHARE))
-    reduction = axial_reduction(scene, center) if settings.axial else None
+    reduction = axial_reduction(scene, center, radius) if settings.axial else None
     if reduction is not None:
         log.info(
-            "proof: axial stage about the vertical through the far centre; cores: kept %s, trimmed %s, left out %s",
+            "proof: axial stage about the vertical through (%.4g, %.4g); cores: kept %s, trimmed %s, left out %s",
+            reduction.centre[0],
+            reduction.centre[1],
             reduction.kept,
             reduction.trimmed,
             reduction.dropped,
@@ -366,21 +380,25 @@ def prove_cage(
         stage_deadline = now + share * max(0.0, deadline - now)
         if stage_reduction is not None:
             stage_position, stage_rotation = stage_reduction.start_position, stage_reduction.start_rotation
+            goal = (stage_reduction.centre, stage_reduction.radius)
         else:
-            stage_position, stage_rotation = position, rotation
+            stage_position, stage_rotation, goal = position, rotation, (center, radius)
         tree = CellTree(
-            frame,
+            TranslationFrame(np.asarray(goal[0], dtype=np.float64), goal[1] * (1.0 + ROOT_MARGIN)),
             stage_grid,
             Classifier(used, stage_field),
             stage_position,
             stage_rotation,
             target=coarse,
             axial=stage_reduction is not None,
+            lever=L,
         )
-        stage = _attempt(tree, settings, finest, (center, radius), stage_deadline, leak_check)
+        stage = _attempt(tree, settings, finest, goal, stage_deadline, leak_check)
         cells, passes, memory = cells + tree.size, passes + len(stage.history), max(memory, tree.memory_bytes)
         log.info("proof stage %s: %s, %d cells, %d floods", name, stage.outcome.value, tree.size, len(stage.history))
         if stage.outcome in (ProofOutcome.PROVEN, ProofOutcome.INVALID_START):
+            break
+        if name == "axial" and stage.outcome is ProofOutcome.BUDGET_EXHAUSTED:
             break
     last = stage.history[-1]
     timed_out = time.perf_counter() > deadline
@@ -412,6 +430,7 @@ def prove_cage(
         stage=name,
         message=message,
         history=stage.history,
+        slack=last.motion,
         **common,
     )
 
