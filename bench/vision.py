@@ -9,7 +9,9 @@ Sets (``tests/data/vision_sets.py``, fixed seeds, ``--count`` pictures each, 100
   matches along the epipolar lines;
 - hex nut and piston: resting pose, position and yaw from one picture, and the pins of the best four-pin
   placement (opening 0.9 of the largest caging opening of the detected pose) checked against the true
-  workpiece.
+  workpiece. Placements whose margin is below the outline deviation of the fit (at least a pixel) are
+  dropped (``cageplan.vision.four_pin``); a picture left without one counts under ``no_placement``.
+  ``turned_by_shading`` counts the pictures whose end-for-end choice the shading reversed.
 
 A handle pair is found when both detected centres lie inside distinct true handle holes with a 4 mm finger's
 clearance; the orientation is correct within 15 degrees of the true perpendicular of the handle line towards
@@ -128,8 +130,8 @@ def workpiece_rates(name: str, samples, poses, mesh) -> dict:
     from cageplan.vision.four_pin import place_from_image
     from cageplan.vision.pose import estimate_pose, yaw_error
 
-    count = within = class_ok = pins_ok = all_pins_ok = no_placement = failed = flipped = 0
-    positions, yaws, render_s, pose_s, footprints = [], [], [], [], []
+    count = within = class_ok = pins_ok = all_pins_ok = no_placement = failed = flipped = turned = 0
+    positions, yaws, render_s, pose_s, footprints, required, dropped = [], [], [], [], [], [], []
     radius = 0.003
     for sample in samples:
         count += 1
@@ -150,6 +152,7 @@ def workpiece_rates(name: str, samples, poses, mesh) -> dict:
         class_ok += best.pose.index == sample.pose_index
         within += position <= 1e-3 and yaw <= 2.0
         flipped += truth_pose.symmetry == 1 and abs(yaw - 180.0) <= 2.0  # turned end for end
+        turned += estimate.end_for_end is not None and estimate.end_for_end.flipped
         # where the footprint is (what the pins depend on), whatever the resting pose or a flip says
         world = mesh.vertices @ sample.transform[:3, :3].T + sample.transform[:3, 3]
         seen = mesh.vertices @ estimate.transform[:3, :3].T + estimate.transform[:3, 3]
@@ -159,6 +162,8 @@ def workpiece_rates(name: str, samples, poses, mesh) -> dict:
         opening = 0.9 * caged_opening_max(best.pose.width, radius)
         gripper = FourPinGripper(radius, opening, opening)
         result = place_from_image(mesh, sample.image, sample.camera, gripper, poses=poses, estimate=estimate)
+        required.append(result.required_margin)
+        dropped.append(result.dropped)
         if not result.placements:
             no_placement += 1
             continue
@@ -183,11 +188,15 @@ def workpiece_rates(name: str, samples, poses, mesh) -> dict:
         "yaw_error_deg_p95": float(np.percentile(yaws, 95)),
         "yaw_error_deg_max": float(yaws.max()),
         "flipped_end_for_end": flipped,
+        "turned_by_shading": turned,
         "footprint_box_centre_error_mm_p95": float(1e3 * np.percentile(footprints, 95)),
         "best_pins_outside_pct": 100.0 * pins_ok / placed,
         "all_ranked_pins_outside_pct": 100.0 * all_pins_ok / placed,
         "no_placement": no_placement,
-        "no_placement_note": "the square gripper (b = a) has no caging placement for these resting poses",
+        "no_placement_note": "no caging placement with a margin the picture supports (outline deviation, >= 1 px)",
+        "required_margin_mm_median": float(1e3 * np.median(required)) if required else None,
+        "required_margin_mm_max": float(1e3 * np.max(required)) if required else None,
+        "dropped_placements_median": median(dropped),
         "render_s_median": median(render_s),
         "pose_s_median": median(pose_s),
     }
@@ -253,12 +262,13 @@ def main() -> None:
                 f"| {name} pose from one image | (qualitative) | <= 1 mm and <= 2 deg in >= 95 % | "
                 f"{w['within_1mm_2deg_pct']:.0f} % (position p95 {w['position_error_mm_p95']:.2f} mm, yaw p95 "
                 f"{w['yaw_error_deg_p95']:.2f} deg; resting pose right {w['resting_pose_correct_pct']:.0f} %; "
-                f"{w['flipped_end_for_end']} turned end for end) |"
+                f"{w['flipped_end_for_end']} turned end for end, {w['turned_by_shading']} set right by shading) |"
             )
             lines.append(
                 f"| {name} pins outside the object | | 100 % | best placement {w['best_pins_outside_pct']:.0f} %, "
                 f"every ranked placement {w['all_ranked_pins_outside_pct']:.0f} % ({w['no_placement']} pictures "
-                "without a caging placement) |"
+                f"without a caging placement; margin kept >= {w['required_margin_mm_median'] or np.nan:.2f} mm, "
+                "median) |"
             )
     print("\n".join(lines))
     report("vision", figures)

@@ -185,7 +185,7 @@ def load_plan(path: Path, raw: dict, results_root: Path) -> PlanSettings:
     if "object_from_image" in raw:
         from .from_image import parse_object_from_image
 
-        settings["object_from_image"] = parse_object_from_image(problems, raw["object_from_image"])
+        settings["object_from_image"] = parse_object_from_image(problems, raw["object_from_image"], plan=str(path))
     if problems.items:
         raise ConfigError(problems.items, source=str(path))
     return PlanSettings(**settings)

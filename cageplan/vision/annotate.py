@@ -211,7 +211,10 @@ def annotate_placement(image: np.ndarray, camera, placement, others: int = 4) ->
             f"gripper yaw {top.yaw_deg:.1f} deg"
         )
     else:
-        lines.append(f"no caging placement among {placement.candidates}")
+        lines.append(
+            f"no caging placement among {placement.candidates} with a margin of at least "
+            f"{1e3 * placement.required_margin:.2f} mm"
+        )
     for line in lines:
         canvas.text(line)
     return canvas.image

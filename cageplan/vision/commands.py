@@ -110,7 +110,16 @@ def run_place_from_image(args, stdout) -> int:
         "gap": gripper.gap,
         "placements": len(result.placements),
         "candidates": result.candidates,
+        "required_margin": result.required_margin,
+        "dropped_placements": result.dropped,
     }
+    if estimate.end_for_end is not None:
+        turned = estimate.end_for_end
+        pose["end_for_end"] = {
+            "turned_by_shading": turned.flipped,
+            "silhouette_residuals": list(turned.silhouette),
+            "shading_unexplained": None if turned.shading is None else list(turned.shading),
+        }
     columns = ["rank", "margin", "x_object", "y_object", "yaw_object_deg", "centre_x", "centre_y", "yaw_deg"]
     columns += [f"pin{k}_{axis}" for k in range(1, 5) for axis in ("x", "y", "u", "v")]
     with open(out / f"{stem}_placements.csv", "w", newline="") as handle:
@@ -139,6 +148,18 @@ def run_place_from_image(args, stdout) -> int:
     ]
     if estimate.ambiguous:
         lines.append(f"note: resting poses {list(estimate.ambiguous)} fit almost as well")
+    if estimate.end_for_end is not None and estimate.end_for_end.shading is not None:
+        turned = estimate.end_for_end
+        lines.append(
+            f"end for end: {'turned by' if turned.flipped else 'kept by'} the shading (unexplained variance "
+            f"{100 * turned.shading[0]:.1f} % vs {100 * turned.shading[1]:.1f} % turned; silhouette residuals "
+            f"{100 * turned.silhouette[0]:.2f} % vs {100 * turned.silhouette[1]:.2f} %)"
+        )
+    if result.dropped:
+        lines.append(
+            f"{result.dropped} caging placements dropped: margin below {1e3 * result.required_margin:.3f} mm, "
+            "the outline deviation between the picture and the fitted pose (at least a pixel)"
+        )
     if result.placements:
         top = result.placements[0]
         lines.append(
@@ -151,7 +172,10 @@ def run_place_from_image(args, stdout) -> int:
             "pins (mm): " + ", ".join(f"{k + 1}: ({1e3 * x:.2f}, {1e3 * y:.2f})" for k, (x, y) in enumerate(top.pins))
         )
     else:
-        lines.append(f"no caging placement among {result.candidates} (gap g = {gripper.gap:.4g})")
+        lines.append(
+            f"no caging placement among {result.candidates} (gap g = {gripper.gap:.4g}) with a margin of at least "
+            f"{1e3 * result.required_margin:.3f} mm"
+        )
     if args.verify and result.placements:
         gripper_file = write_gripper_file(out / f"{stem}_gripper.yaml", gripper)
         check = verify_placement(

@@ -9,6 +9,16 @@ are carried into the table frame by the detected pose,
     centre_table = (x_d, y_d) + Rz(yaw_d) (x, y),    yaw_table = yaw + yaw_d,
 
 and into the image by the camera (pins drawn where they meet the table).
+
+A placement is only as good as the pose it was placed from. Its margin (the
+pins' clearance from the resting pose's hull, and the object's width beyond
+the pins' gap) must exceed what the picture can tell: the largest distance
+between the observed outline and the fitted pose's, either way
+(:func:`~cageplan.vision.pose.outline_deviation`), at least one pixel, in
+metres at the object. Placements with less are dropped, not drawn: on the
+piston set of ``bench/vision.py`` the analysis ranks placements with margins
+of 0.02 mm around a standing piston seen at 0.83 mm per pixel, and a tenth
+of a millimetre of pose error puts their pins inside it.
 :func:`verify_placement` runs the 3D four-pin cage check (the ``four-pin``
 cage type, escape queries with certification) on the detected pose.
 
@@ -28,7 +38,7 @@ import numpy as np
 
 from ..analytic.four_pin import FourPinGripper, Placement, pins_in_object_frame, placement_grid, rank_placements
 from .camera import PinholeCamera
-from .pose import PoseEstimate, estimate_pose
+from .pose import PoseEstimate, estimate_pose, outline_deviation
 
 log = logging.getLogger(__name__)
 
@@ -73,11 +83,15 @@ class ImagePlacement:
     estimate : PoseEstimate
     gripper : FourPinGripper
     placements : tuple of PlacedGripper
-        Caging placements, best margin first.
+        Caging placements whose margin the picture supports, best margin first.
     candidates : int
         Gripper poses of the grid that were tested.
     seconds : float
         Placement time (after the pose).
+    required_margin : float
+        The smallest margin kept (metres): the outline deviation, at least a pixel, at the object.
+    dropped : int
+        Caging placements whose margin was below it.
     """
 
     estimate: PoseEstimate
@@ -85,6 +99,8 @@ class ImagePlacement:
     placements: tuple
     candidates: int
     seconds: float
+    required_margin: float = 0.0
+    dropped: int = 0
 
 
 def placement_offsets(gripper: FourPinGripper, count: int) -> np.ndarray:
@@ -143,12 +159,26 @@ def place_from_image(
     """
     estimate = estimate or estimate_pose(mesh, image, camera, table_z, poses=poses)
     began = time.perf_counter()
-    rest = estimate.best.pose
+    best = estimate.best
+    rest = best.pose
     grid = placement_grid(np.linspace(0.0, 180.0, yaws, endpoint=False), placement_offsets(gripper, offsets))
     ranked = rank_placements(rest.hull, rest.width, gripper, grid)
     ideal = camera.without_distortion()
-    placed = tuple(to_table(estimate, p, gripper, ideal) for p in ranked)
-    return ImagePlacement(estimate, gripper, placed, len(grid), time.perf_counter() - began)
+    deviation = max(1.0, outline_deviation(mesh, best, ideal, estimate.mask, estimate.table_z))
+    centre = np.array([best.x, best.y, estimate.table_z + 0.5 * rest.height])
+    required = deviation * ideal.metres_per_pixel(centre)
+    kept = [p for p in ranked if p.margin >= required]
+    log.info(
+        "%d of %d caging placements have a margin of at least %.3g (outline deviation %.2f pixels)",
+        len(kept),
+        len(ranked),
+        required,
+        deviation,
+    )
+    placed = tuple(to_table(estimate, p, gripper, ideal) for p in kept)
+    return ImagePlacement(
+        estimate, gripper, placed, len(grid), time.perf_counter() - began, required, len(ranked) - len(kept)
+    )
 
 
 def write_gripper_file(path: Path, gripper: FourPinGripper) -> Path:

@@ -34,6 +34,16 @@ Estimation (analysis by synthesis)
 4. The resting pose with the smallest residual wins; the others are kept
    as alternatives with their residuals. Poses whose footprint matched the
    outline far worse in step 2 (:data:`IOU_MARGIN`) are not refined.
+5. End for end: a footprint without rotational symmetry can still look
+   almost the same turned by 180 degrees (a piston on its side: only its
+   skirt's 0.5 mm taper differs, about a pixel). The turned pose is fitted
+   too, and the shading decides (:mod:`~cageplan.vision.shading`: a
+   Lambertian surface under an unknown light fitted to the grey levels of
+   each pose). The turned pose wins when its outline fits within
+   :data:`FLIP_SILHOUETTE` of the best one's and its shading leaves less
+   than :data:`FLIP_SHADING` of the best one's unexplained variance. On the
+   piston set of ``bench/vision.py`` the right end leaves 0.1 to 3.5 % of
+   the variance, the wrong one 12 to 30 %.
 
 Yaw is defined modulo the footprint's rotational symmetry
 (:attr:`RestingPose.symmetry`: 6 for a nut lying flat, 0, continuous, for
@@ -91,6 +101,18 @@ RESTART_GAIN = 0.01
 #: this much worse than the best one's are not refined: a nut lying flat
 #: never looks like one on its side.
 IOU_MARGIN = 0.12
+
+#: Radius (pixels) of the closing of both masks before their outlines are compared (:func:`outline_deviation`):
+#: it shuts cracks where the shading matches the table (measured: 2 to 3 pixels wide across a piston at 320
+#: pixels), which no pin fits in.
+OUTLINE_CLOSING = 3
+
+#: End for end: the turned pose may fit the outline this many times worse than the best and still win on
+#: shading (the piston's two ends differ by 5 to 60 % in silhouette residual, either way) ...
+FLIP_SILHOUETTE = 1.5
+#: ... if its shading leaves less than this fraction of the best one's unexplained variance (measured: the
+#: right end leaves 4 to 100 times less than the wrong one).
+FLIP_SHADING = 0.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -270,6 +292,29 @@ class PoseFit:
 
 
 @dataclass(frozen=True, eq=False)
+class EndForEnd:
+    """The best fit and the same resting pose turned by 180 degrees, told apart by their shading.
+
+    Attributes
+    ----------
+    turned : PoseFit
+        The other end's fit (the one not chosen).
+    flipped : bool
+        The turned pose fitted the shading better and replaced the silhouette's best.
+    silhouette : (2,) float
+        Silhouette residuals of the silhouette's best and of the turned pose.
+    shading : (2,) float or None
+        Their shading's unexplained variance (:class:`~cageplan.vision.shading.ShadingFit`), or ``None``
+        where too few interior pixels were left to fit.
+    """
+
+    turned: PoseFit
+    flipped: bool
+    silhouette: tuple
+    shading: tuple | None
+
+
+@dataclass(frozen=True, eq=False)
 class PoseEstimate:
     """What one picture says about the workpiece.
 
@@ -282,6 +327,9 @@ class PoseEstimate:
     mask : (h, w) bool
         The object's pixels.
     seconds : float
+    end_for_end : EndForEnd or None
+        The turned pose and the shading that chose between the two (a
+        footprint without rotational symmetry), else ``None``.
     """
 
     best: PoseFit
@@ -289,6 +337,7 @@ class PoseEstimate:
     table_z: float
     mask: np.ndarray
     seconds: float
+    end_for_end: EndForEnd | None = None
 
     @property
     def transform(self) -> np.ndarray:
@@ -678,7 +727,10 @@ def estimate_pose(
         limit = GIVE_UP * min((f.residual for f in fits), default=np.inf)
         fits.append(fit_resting_pose(mesh, poses[k], ideal, mask, table_z, guesses=guesses[k], give_up_above=limit))
     fits.sort(key=lambda f: f.residual)
-    estimate = PoseEstimate(fits[0], tuple(fits), float(table_z), mask, time.perf_counter() - began)
+    end_for_end = None
+    if fits[0].pose.symmetry == 1:
+        fits[0], end_for_end = settle_end_for_end(mesh, fits[0], ideal, camera.undistort_image(image), mask, table_z)
+    estimate = PoseEstimate(fits[0], tuple(fits), float(table_z), mask, time.perf_counter() - began, end_for_end)
     log.info(
         "pose: resting pose %d at (%.5f, %.5f), yaw %.2f deg, residual %.4f (%.2f s)",
         fits[0].pose.index,
@@ -691,6 +743,111 @@ def estimate_pose(
     return estimate
 
 
+def settle_end_for_end(mesh, fit: PoseFit, camera: PinholeCamera, image: np.ndarray, mask: np.ndarray, table_z: float):
+    """The fit or the same resting pose turned end for end, whichever the shading explains (step 5).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+    fit : PoseFit
+        The silhouette's best fit (a footprint without rotational symmetry).
+    camera : PinholeCamera
+        Ideal camera of ``image``.
+    image : (h, w, 3) uint8
+        The undistorted picture.
+    mask : (h, w) bool
+    table_z : float
+
+    Returns
+    -------
+    chosen : PoseFit
+    record : EndForEnd
+    """
+    from .shading import shading_fit
+
+    pose = fit.pose
+    # turned about the footprint's centroid, so that the outline stays where it was seen
+    c, s = np.cos(np.radians(fit.yaw_deg)), np.sin(np.radians(fit.yaw_deg))
+    centroid = np.array([[c, -s], [s, c]]) @ np.asarray(pose.footprint.centroid.coords[0])
+    guess = (fit.x + 2.0 * centroid[0], fit.y + 2.0 * centroid[1], fit.yaw_deg + 180.0, 0.0)
+    turned = fit_resting_pose(mesh, pose, camera, mask, table_z, guesses=[guess])
+    silhouette = (fit.residual, turned.residual)
+    shades = [
+        shading_fit(mesh, pose.world_transform(f.x, f.y, f.yaw_deg, table_z), camera, image, mask)
+        for f in (fit, turned)
+    ]
+    if None in shades:
+        return fit, EndForEnd(turned, False, silhouette, None)
+    shading = (shades[0].unexplained, shades[1].unexplained)
+    flipped = turned.residual <= FLIP_SILHOUETTE * fit.residual and shading[1] < FLIP_SHADING * shading[0]
+    log.info(
+        "end for end: silhouette %.4f / %.4f, shading %.4f / %.4f: %s",
+        *silhouette,
+        *shading,
+        "turned" if flipped else "kept",
+    )
+    if flipped:
+        return turned, EndForEnd(fit, True, silhouette, shading)
+    return fit, EndForEnd(turned, False, silhouette, shading)
+
+
+def outline_deviation(mesh, fit: PoseFit, camera: PinholeCamera, mask: np.ndarray, table_z: float = 0.0) -> float:
+    """Largest distance (pixels) between the observed outer outline and the fitted pose's, either way.
+
+    The observed and the rendered silhouettes are both pixel masks, so a
+    perfect fit still differs by up to a pixel or two. A pose error shows as
+    the shift, a wrong mask as its size, either way: a shadow or a speck
+    joined to the object reaches beyond the fit, and a part of the object the
+    mask misses can pull the fit into the gap (measured on the piston set of
+    ``bench/vision.py``: a fit 7 mm off whose pins, placed outside it, land
+    inside the object). Pins placed from the fitted pose are only as good as
+    this. Only the outer outlines count: holes are filled and cracks are
+    closed (a disc of radius :data:`OUTLINE_CLOSING`) in both masks, since no
+    pin stands in a bore or in a band where the shading matches the table.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+    fit : PoseFit
+    camera : PinholeCamera
+        Ideal camera of the mask.
+    mask : (h, w) bool
+    table_z : float
+    """
+    import cv2
+
+    mask = np.asarray(mask, dtype=bool)
+    rows, cols = np.nonzero(mask)
+    across = float(max(np.ptp(rows), np.ptp(cols)))
+    window = _window(mask, pad=max(4, int(0.15 * across)))
+    renderer = SilhouetteRenderer(mesh, fit.pose, camera, table_z)
+    grown = cv2.dilate(mask.astype(np.uint8), np.ones((5, 5), np.uint8))
+    grown_rows, grown_cols = np.nonzero(grown)
+    renderer.find_visible(fit.x, fit.y, fit.yaw_deg, np.column_stack([grown_cols, grown_rows]).astype(np.float64))
+    scale = 4 if across < 80 else 2 if across < 200 else 1
+    model = renderer.coverage(fit.x, fit.y, fit.yaw_deg, window, scale) >= 0.5
+    observed = mask[window[1] : window[3], window[0] : window[2]]
+    kernel = np.ones((3, 3), np.uint8)
+    size = 2 * OUTLINE_CLOSING + 1
+    closing = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (size, size))
+    edges = []
+    for silhouette in (observed, model):
+        # padded, so that the closing does not glue the silhouette to the window's border
+        closed = cv2.morphologyEx(np.pad(silhouette.astype(np.uint8), size), cv2.MORPH_CLOSE, closing)
+        closed = closed[size:-size, size:-size]
+        filled = np.zeros(silhouette.shape, dtype=np.uint8)
+        contours, _ = cv2.findContours(closed, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+        cv2.drawContours(filled, contours, -1, 1, cv2.FILLED)
+        edges.append(filled.astype(bool) & ~cv2.erode(filled, kernel).astype(bool))
+    if not edges[0].any() or not edges[1].any():
+        return float(np.hypot(*observed.shape))
+    worst = 0.0
+    for a, b in ((edges[0], edges[1]), (edges[1], edges[0])):
+        distance = cv2.distanceTransform((~b).astype(np.uint8), cv2.DIST_L2, cv2.DIST_MASK_PRECISE)
+        worst = max(worst, float(distance[a].max()))
+    return worst
+
+
 def yaw_error(estimated_deg: float, true_deg: float, pose: RestingPose) -> float:
     """Smallest |difference| of two yaws of one resting pose, modulo its symmetry (degrees)."""
     if pose.symmetry == 0:
@@ -700,13 +857,16 @@ def yaw_error(estimated_deg: float, true_deg: float, pose: RestingPose) -> float
 
 
 __all__ = [
+    "EndForEnd",
     "PoseEstimate",
     "PoseFit",
     "RestingPose",
     "SilhouetteRenderer",
     "estimate_pose",
     "fit_resting_pose",
+    "outline_deviation",
     "resting_poses",
+    "settle_end_for_end",
     "symmetry_order",
     "yaw_error",
 ]
