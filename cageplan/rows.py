@@ -69,7 +69,7 @@ class QueryRow:
         ``proven``, ``not_proven``, ``budget_exhausted`` or ``invalid_start`` where a proof ran at this separation
         (:mod:`cageplan.proof`; once per separation, in its trial-0 row), ``skipped`` elsewhere.
     proof_slack, proof_cells, proof_time_s : float, int, float or None
-        The proof's finest slack (how far a mixed cell's poses stray from its centre), cells and time.
+        The proof's slack (the largest ``h + 2 sin(θ/2) L`` of a mixed cell counted as free), cells and time.
     d_tip, D : float or None
         A hand's fingertip distance and the distance between its soft parts at this separation
         (:meth:`cageplan.cages.hand.HandFamily.row_fields`); ``None`` for other cages.

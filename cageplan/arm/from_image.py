@@ -188,6 +188,15 @@ class ImageScene:
         return float(np.degrees(np.arctan2(self.motion[1, 0], self.motion[0, 0])))
 
 
+def object_yaw(transform: np.ndarray, period: float) -> float:
+    """The mesh frame's turn about the vertical in a world ``transform`` ((4, 4) float), in degrees.
+
+    Modulo ``period`` when the footprint repeats (a hex nut's 60°), in ``[0, period)``; else in ``(-180, 180]``.
+    """
+    yaw = float(np.degrees(np.arctan2(transform[1, 0], transform[0, 0])))
+    return yaw % period if 0.0 < period < 360.0 else yaw
+
+
 def planar_motion(x: float, y: float, z: float, yaw_deg: float) -> np.ndarray:
     """(4, 4) float: a turn by ``yaw_deg`` about the vertical, then a shift by (x, y, z)."""
     return pose_matrix([x, y, z], rpy_to_matrix([0.0, 0.0, yaw_deg]))
@@ -284,7 +293,8 @@ def _four_pin_scene(source: ImageSource, cage) -> ImageScene:
         "yaw_period_deg": best.pose.yaw_period,
         "x": best.x,
         "y": best.y,
-        "yaw_deg": best.yaw_deg,
+        "yaw_deg": best.yaw_deg,  # of the resting pose's footprint frame
+        "object_yaw_deg": object_yaw(estimate.transform, best.pose.yaw_period),  # of the mesh's own frame
         "table_z": estimate.table_z,
         "silhouette_residual": best.residual,
         "alternatives": [
@@ -517,7 +527,7 @@ def report(scene: ImageScene, robot, trajectory: np.ndarray, phases, links, s_pr
         plane = setup.table_z
         lines = [
             f"detected: resting pose {best.pose.index}, x {1e3 * best.x:.2f} mm, y {1e3 * best.y:.2f} mm, "
-            f"yaw {best.yaw_deg:.2f} deg"
+            f"yaw {object_yaw(scene.estimate.transform, best.pose.yaw_period):.2f} deg"
             + (f" (mod {best.pose.yaw_period:g})" if best.pose.symmetry > 1 else "")
             + f", silhouette residual {100 * best.residual:.1f} %",
         ]
