@@ -10,7 +10,10 @@ from cageplan.search import BisectSearch, SweepSearch, separation_verdict, summa
 
 
 def fake_cage(search="sweep"):
-    family = SimpleNamespace(contact_separation=0.01, analytic={"analytic_caged_max": 0.02}, soft_contact_max=None)
+    analytic = {"analytic_caged_max": 0.02}
+    family = SimpleNamespace(
+        contact_separation=0.01, analytic=analytic, soft_contact_max=None, references=lambda: dict(analytic)
+    )
     planner = SimpleNamespace(names=("RRT",), trials=2, time_limit=1.0, checks=None)
     return SimpleNamespace(name="c", object="o", type="custom", search=search, family=family, planner=planner)
 
