@@ -6,6 +6,7 @@ import json
 import numpy as np
 import pytest
 from conftest import REPO
+from test_arm import CUSTOM  # the small custom cage of the arm tests: a cage type with no picture step
 
 from cageplan.arm.plan import load_plans
 from cageplan.arm.robot import load_robot
@@ -291,21 +292,6 @@ def test_a_cage_type_without_an_image_step_is_refused(tmp_path, capsys):
     assert capsys.readouterr().err.splitlines()[1] == (
         "  object_from_image: cage 'two-balls' is a custom cage; a scene from an image needs a four-pin or ring cage"
     )
-
-
-CUSTOM = """
-units: m
-objects:
-  ball: {primitive: {type: sphere, radius: 0.015}}
-cages:
-  - name: two-balls
-    object: ball
-    object_pose: {position: [0.30, 0.0, 0.52]}
-    effectors:
-      - {name: left, primitive: {type: sphere, radius: 0.035}, pose: {position: [0.30, 0.05, 0.52]}, direction: [0, 1, 0]}
-      - {name: right, primitive: {type: sphere, radius: 0.035}, pose: {position: [0.30, -0.05, 0.52]}, direction: [0, -1, 0]}
-    separation: {values: [0.0, 0.02]}
-"""
 
 
 def test_a_picture_of_the_nut_on_its_side_is_not_the_verified_cage_s_pose(tmp_path, capsys):

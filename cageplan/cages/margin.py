@@ -314,7 +314,7 @@ def margin_scenes(family, spec: MarginSpec) -> MarginScenes:
     return MarginScenes(family, unit_draws(spec.samples, count, spec.seed, 3), base, limit, ObjectProbe(family.object))
 
 
-def sampled_position_margin_3d(family, spec: MarginSpec) -> PositionMargin:
+def sampled_position_margin_3d(family, spec: MarginSpec, draws: MarginScenes | None = None) -> PositionMargin:
     """The position margin of a hand or jaws cage, each draw judged by its soft contact and an escape query.
 
     Parameters
@@ -322,6 +322,8 @@ def sampled_position_margin_3d(family, spec: MarginSpec) -> PositionMargin:
     family : CageFamily
         With ``links_at(s)``, ``soft_layer`` and ``separation_range()`` (a hand, the jaws).
     spec : MarginSpec
+    draws : MarginScenes, optional
+        The family's draws (:func:`margin_scenes`), to share with the analytic margin.
 
     Returns
     -------
@@ -331,7 +333,7 @@ def sampled_position_margin_3d(family, spec: MarginSpec) -> PositionMargin:
     from ..query import QuerySettings, run_query
     from ..rows import Verdict
 
-    draws = margin_scenes(family, spec)
+    draws = margin_scenes(family, spec) if draws is None else draws
     scale = margin_scale(family, draws.base)
     log.info(
         "%s: sampling the position margin (%d draws, escape queries of %d checks)",
@@ -429,10 +431,10 @@ def position_margin_fields(family, spec: MarginSpec, slack: Callable[[float], fl
         ``position_margin_fails_at`` and ``position_margin_worst_draw`` (when a draw failed),
         ``position_margin_verified`` and, with ``slack``, ``position_margin_analytic``.
     """
-    result = sampled_position_margin_3d(family, spec)
+    draws = margin_scenes(family, spec)  # one object probe and one placement cache for both margins
+    result = sampled_position_margin_3d(family, spec, draws)
     fields = margin_fields(result)
     if slack is not None:
-        draws = margin_scenes(family, spec)
         fields["position_margin_analytic"] = analytic_margin(slack, draws, margin_scale(family, draws.base))
     return fields
 
