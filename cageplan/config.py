@@ -112,7 +112,10 @@ class ProofConfig:
         """Whether a cage's separations are proven before they are planned.
 
         ``auto`` proves cages whose object is a sphere: it needs no rotation cells, and a proof there took
-        seconds, less than the planner trials it spares (docs/architecture.md §5, "Proofs").
+        seconds, less than the planner trials it spares (docs/architecture.md §5, "Proofs"). Measured on the
+        examples' axially symmetric objects (torus, cylinder) at their tightest separation, proofs used up the
+        default 30 s where the planner's trials took 1.5 to 6.8 s (README, "Proven cages"), so ``auto`` leaves
+        them out.
         """
         if self.enabled != "auto":
             return bool(self.enabled)

@@ -27,6 +27,9 @@ from .search import make_search, separation_verdict, summarize
 
 log = logging.getLogger(__name__)
 
+#: Proof outcomes that end a cage's upward chain of proofs (:meth:`Runner._prove`).
+STOPPING_OUTCOMES = ("not_proven", "budget_exhausted")
+
 
 class Runner:
     """Runs every cage of a config.
@@ -69,6 +72,8 @@ class Runner:
         self.scheduler = scheduler
         self.reused = 0
         self.foreign = 0
+        #: Per cage, the lowest separation whose proof did not prove it: no proof runs at or above it.
+        self.proof_ceiling: dict[str, float] = {}
 
     def run(self) -> tuple[list, list[QueryRow]]:
         """Run the batch.
@@ -159,32 +164,55 @@ class Runner:
         progress.set_total(progress.counts.done)
 
     def _prove(self, pool, checkpoint, cages, wanted, progress) -> tuple[dict, dict]:
-        """Prove the separations that want it; ``(proven rows, proof fields of the others)`` by (cage, s)."""
+        """Prove the separations that want it; ``(proven rows, proof fields of the others)`` by (cage, s).
+
+        Each cage's proofs go upwards, one separation at a time (the cages' next ones run side by side), and stop
+        at the first separation that is not proven: a wider cage is rarely proven where a tighter one was not, and
+        every failed proof costs up to its whole budget. Separations at or above a cage's lowest unproven one
+        (:attr:`proof_ceiling`, kept across rounds, so a bisection is not proven above it either) get no proof.
+        An invalid start does not stop the chain: the cage is not tight there, it is impossible.
+        """
         done = checkpoint.done
-        proven, fields, todo = {}, {}, []
-        for name, separation in wanted:
-            cage = cages[name]
-            if not cage.proof.runs_for(cage):
-                continue
-            job = proof_job_for(cage, separation)
-            earlier = done.get(job.key)
-            if earlier is not None:  # resumed: the trial-0 row says what the proof found
-                if earlier.verdict is Verdict.PROVEN:
-                    proven[(name, separation)] = earlier
-                    self.reused += 1
-                    progress.update(earlier, reused=True)
-                continue
-            todo.append(job)
-        jobs = {job.key: job for job in todo}
-        for record in pool.map_unordered(todo):
-            job = jobs[record.job_key]
-            if record.proven:
-                checkpoint.append(record.row)
-                progress.update(record.row)
-                proven[(job.cage, job.separation)] = record.row
-            else:
-                fields[(job.cage, job.separation)] = record.fields
+        proven, fields = {}, {}
+        chains: dict[str, list[float]] = {}
+        for name, separation in sorted(wanted, key=lambda item: item[1]):
+            if cages[name].proof.runs_for(cages[name]):
+                chains.setdefault(name, []).append(separation)
+        while True:
+            todo = []
+            for name, queue in chains.items():
+                while queue and queue[0] < self.proof_ceiling.get(name, math.inf):
+                    separation = queue.pop(0)
+                    job = proof_job_for(cages[name], separation)
+                    earlier = done.get(job.key)
+                    if earlier is None:
+                        todo.append(job)
+                        break
+                    # resumed: the trial-0 row says what the proof found
+                    if earlier.verdict is Verdict.PROVEN:
+                        proven[(name, separation)] = earlier
+                        self.reused += 1
+                        progress.update(earlier, reused=True)
+                    elif earlier.proof in STOPPING_OUTCOMES:
+                        self._lower_ceiling(name, separation)
+            if not todo:
+                break
+            jobs = {job.key: job for job in todo}
+            for record in pool.map_unordered(todo):
+                job = jobs[record.job_key]
+                if record.proven:
+                    checkpoint.append(record.row)
+                    progress.update(record.row)
+                    proven[(job.cage, job.separation)] = record.row
+                else:
+                    fields[(job.cage, job.separation)] = record.fields
+                    if record.outcome in STOPPING_OUTCOMES:
+                        self._lower_ceiling(job.cage, job.separation)
         return proven, fields
+
+    def _lower_ceiling(self, cage: str, separation: float) -> None:
+        self.proof_ceiling[cage] = min(self.proof_ceiling.get(cage, math.inf), separation)
+        log.info("proofs of %s stop at s = %.6g and above: not proven there", cage, separation)
 
 
 def _quiet_worker() -> None:

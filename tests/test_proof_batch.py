@@ -33,7 +33,7 @@ cages:
       - {name: pin3, primitive: {type: cylinder, radius: 5, height: 60}, pose: {position: [0, 0, 30]}, direction: [-1, 0, 0]}
       - {name: pin4, primitive: {type: cylinder, radius: 5, height: 60}, pose: {position: [0, 0, 30]}, direction: [0, -1, 0]}
       - {name: palm, primitive: {type: box, extents: [200, 200, 10]}, pose: {position: [0, 0, 65]}}
-    separation: {values: [28, 33, 38]}
+    separation: {values: [20, 28, 33, 38, 41]}
 """
 
 
@@ -47,6 +47,7 @@ def batch(tmp_path_factory):
 def test_separations_below_the_threshold_are_proven_and_run_no_planner(batch):
     result, _ = batch
     rows = {(r.separation, r.trial): r for r in result.rows}
+    assert rows[(20.0, 0)].proof == "invalid_start"  # the pins cut into the ball; the chain goes on above it
     for s in (28.0, 33.0):
         assert rows[(s, 0)].verdict is Verdict.PROVEN and rows[(s, 0)].proof == "proven"
         assert rows[(s, 0)].planner == "proof" and rows[(s, 0)].states_checked == 0
@@ -54,16 +55,18 @@ def test_separations_below_the_threshold_are_proven_and_run_no_planner(batch):
     above = rows[(38.0, 0)]
     assert above.verdict is Verdict.ESCAPED and above.proof == "not_proven"  # 2.6 mm above the threshold
     assert rows[(38.0, 1)].proof == "skipped"  # the proof runs once per separation, in its trial-0 row
+    # proofs go upwards and stop at the first separation they do not prove: 41 gets its planner trials only
+    assert rows[(41.0, 0)].proof == "skipped" and rows[(41.0, 0)].verdict is Verdict.ESCAPED
     summary = result.summary("pins")
     assert (summary.proven_caged_max, summary.caged_max, summary.escape_min) == (33.0, 33.0, 38.0)
-    assert summary.proofs == 3 and summary.proof_conflicts == () and summary.planner_trials_skipped == 4
+    assert summary.proofs == 4 and summary.proof_conflicts == () and summary.planner_trials_skipped == 4
 
 
 def test_the_summary_states_the_three_levels_and_resume_proves_nothing_twice(batch):
     result, folder = batch
     markdown = (folder / "out" / "summary.md").read_text()
     assert "The three levels read: proven up to `proven_caged_max` ≤ `caged_max` (evidence) < `escape_min`" in markdown
-    assert "| pins | ball | custom | — | 33.00 | 38.00 | yes | 4 |" in markdown
+    assert "| pins | ball | custom | — | 33.00 | 38.00 | yes | 8 |" in markdown
     again = verify(load_config(folder / "pins.yaml"), out=folder / "out", workers=1, resume=True)
     assert [r.to_dict() for r in again.rows] == [r.to_dict() for r in result.rows]
 
