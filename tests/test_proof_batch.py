@@ -71,6 +71,19 @@ def test_the_summary_states_the_three_levels_and_resume_proves_nothing_twice(bat
     assert [r.to_dict() for r in again.rows] == [r.to_dict() for r in result.rows]
 
 
+def test_resume_keeps_the_proofs_stopped_above_the_first_separation_not_proven(batch, tmp_path):
+    _, folder = batch
+    rows = (folder / "out" / "queries.jsonl").read_text().splitlines()
+    kept = [line for line in rows if json.loads(line)["separation"] != 41.0]
+    assert len(kept) == len(rows) - 2  # the two planner trials at 41
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "queries.jsonl").write_text("\n".join(kept) + "\n")
+    again = verify(load_config(folder / "pins.yaml"), out=out, workers=1, resume=True)
+    redone = {(r.separation, r.trial): r for r in again.rows}
+    assert redone[(41.0, 0)].proof == "skipped"  # 38's not-proven row, read back, still stops the proofs
+
+
 def test_bad_proof_keys_are_named_with_their_values():
     text = SPHERE_AMONG_PINS.replace(
         "proof: {enabled: true, budget_s: 60}", "proof: {enabled: 3, budget_s: -1, max_cells: 10, cells: 5}"
