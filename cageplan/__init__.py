@@ -4,7 +4,8 @@ The public API (see the README's "Python API" and :mod:`cageplan.api`):
 
 - records: :class:`Shape`, :class:`Body`, :class:`Scene`, :class:`QuerySettings`,
   :class:`EscapeResult`, :class:`Verdict`, :class:`BatchResult`;
-- :func:`escape` (one certified query), :func:`load_config` (a file or a
+- :func:`escape` (one certified query), :func:`prove` (one sound proof:
+  :class:`ProofSettings`, :class:`ProofResult`, :class:`ProofOutcome`), :func:`load_config` (a file or a
   mapping), :func:`verify` (a whole batch, as ``cageplan verify``), whose
   rows are :class:`QueryRow`;
 - :func:`build_cage`: one cage family from keyword arguments;
@@ -29,6 +30,10 @@ _LAZY = {
     "Finder": "cageplan.query",
     "load_config": "cageplan.config",
     "escape": "cageplan.api",
+    "prove": "cageplan.api",
+    "ProofSettings": "cageplan.proof",
+    "ProofResult": "cageplan.proof",
+    "ProofOutcome": "cageplan.proof",
     "verify": "cageplan.api",
     "default_settings": "cageplan.api",
     "BatchResult": "cageplan.api",

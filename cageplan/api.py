@@ -1,9 +1,9 @@
-"""The Python API: one query, a whole batch, with the CLI's defaults.
+"""The Python API: one query, one proof, a whole batch, with the CLI's defaults.
 
 >>> import cageplan
 >>> config = cageplan.load_config("examples/quickstart.yaml")
->>> scene = config.cages[0].family.scene(0.04)
->>> cageplan.planning(scene).verdict            # doctest: +SKIP
+>>> scene = config.cages[0].family.scene(40)       # s = 40 in the config's units (mm)
+>>> cageplan.escape(scene).verdict              # doctest: +SKIP
 <Verdict.ESCAPED: 'escaped'>
 
 Seeding. OMPL seeds its process-wide RNG once, before its first sample; a
@@ -103,6 +103,30 @@ def escape(scene, settings: QuerySettings | None = None, *, isolated: bool = Tru
     context.set_forkserver_preload(PRELOAD)
     with context.Pool(1, maxtasksperchild=1) as pool:
         return pool.apply(_escape_seeded, (scene, settings))
+
+
+def prove(scene, settings=None):
+    """Is the object of ``scene`` provably caged? A sound proof, or "not proven" (never "escapes").
+
+    The other half of :func:`escape`: an escape is certified, and a cage can be proven
+    (:mod:`cageplan.proof`). The proof needs no seed (it samples nothing) and runs in this process.
+
+    Parameters
+    ----------
+    scene : Scene
+        E.g. ``config.cages[i].family.scene(separation)``.
+    settings : ProofSettings, optional
+        Budget (``budget_s``, ``max_cells``) and resolution (``min_cell``); default ``ProofSettings()``, 60 s.
+
+    Returns
+    -------
+    result : ProofResult
+        ``result.outcome`` is a :class:`~cageplan.proof.ProofOutcome` (``PROVEN``, ``NOT_PROVEN``,
+        ``BUDGET_EXHAUSTED`` or ``INVALID_START``), with the cells, floods, slack and time it took.
+    """
+    from .proof import ProofSettings, prove_cage
+
+    return prove_cage(scene, settings if settings is not None else ProofSettings())
 
 
 def _escape_seeded(scene, settings: QuerySettings) -> EscapeResult:

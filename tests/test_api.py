@@ -98,3 +98,14 @@ def test_a_bad_mapping_is_a_config_error_with_key_paths():
         "objects.ball.primitive.radius: must be > 0, got -1",
         "cages: must be a non-empty list, got []",
     ]
+
+
+def test_prove_answers_the_sphere_among_pins_on_both_sides_of_its_threshold():
+    """The quickstart's sphere escapes iff s > 50 mm / sqrt(2) = 35.36 mm: proven at 30, not at 38, impossible at 15."""
+    family = cageplan.load_config(REPO / "examples" / "quickstart.yaml").cages[0].family
+    settings = cageplan.ProofSettings(budget_s=60)
+    below, above = cageplan.prove(family.scene(30), settings), cageplan.prove(family.scene(38), settings)  # mm
+    assert below.outcome is cageplan.ProofOutcome.PROVEN and below.proven
+    assert above.outcome is cageplan.ProofOutcome.NOT_PROVEN and not above.proven
+    assert cageplan.prove(family.scene(15), settings).outcome is cageplan.ProofOutcome.INVALID_START
+    assert isinstance(below, cageplan.ProofResult) and below.cells > 0 and below.rotation == "none"
