@@ -115,6 +115,38 @@ class ProofRecord:
         return self.row is not None
 
 
+#: Proof outcomes that end a cage's upward chain of proofs (:class:`ProofChainJob`, :meth:`Runner._prove`).
+STOPPING_OUTCOMES = ("not_proven", "budget_exhausted")
+
+
+@dataclass(frozen=True)
+class ProofChainJob:
+    """Proofs of one cage at increasing separations, in one worker; picklable.
+
+    Each proof takes over the cells of the one before (:class:`~cageplan.proof.ProofChain`), and the chain
+    stops at the first separation not proven (an outcome in :data:`STOPPING_OUTCOMES`).
+
+    Attributes
+    ----------
+    proofs : tuple of ProofJob
+        One cage's, by increasing separation.
+    """
+
+    proofs: tuple
+
+    @property
+    def cage(self) -> str:
+        return self.proofs[0].cage
+
+    @property
+    def seed(self) -> int:
+        return self.proofs[0].seed
+
+    @property
+    def key(self) -> tuple:
+        return self.proofs[0].key
+
+
 def proof_job_for(cage, separation: float) -> ProofJob:
     """The proof of one cage at one separation (``cage.proof.runs_for(cage)`` should hold)."""
     from .proof import ProofSettings
@@ -214,6 +246,8 @@ def execute(job):
     from .planning import seed_process
 
     seed_process(job.seed)
+    if isinstance(job, ProofChainJob):
+        return _execute_chain(job)
     if isinstance(job, ProofJob):
         return _execute_proof(job)
     result = run_query(job.scene, job.settings)
@@ -262,10 +296,24 @@ def execute(job):
     )
 
 
-def _execute_proof(job: ProofJob) -> ProofRecord:
+def _execute_chain(job: ProofChainJob) -> tuple:
+    """The records of a chain's proofs, up to and including the first one not proven."""
+    from .proof import ProofChain
+
+    chain = ProofChain(job.proofs[0].settings)
+    records = []
+    for proof in job.proofs:
+        records.append(_execute_proof(proof, chain.prove))
+        if records[-1].outcome in STOPPING_OUTCOMES:
+            break
+    return tuple(records)
+
+
+def _execute_proof(job: ProofJob, prove=None) -> ProofRecord:
+    """A proof's record; ``prove(scene) -> ProofResult`` (default: a fresh :func:`~cageplan.proof.prove_cage`)."""
     from .proof import prove_cage
 
-    result = prove_cage(job.scene, job.settings)
+    result = prove(job.scene) if prove is not None else prove_cage(job.scene, job.settings)
     fields = (
         ("proof", result.outcome.value),
         ("proof_slack", _finite_or_none(result.slack)),
@@ -307,7 +355,9 @@ def _execute_in_worker(job):
         return execute(job)
     except Exception as exc:  # a crash in one query must not lose the batch
         log.exception("query failed")
-        if isinstance(job, ProofJob):
+        if isinstance(job, ProofChainJob):
+            what = f"proofs of {job.cage} at s={', '.join(f'{p.separation:g}' for p in job.proofs)}"
+        elif isinstance(job, ProofJob):
             what = f"proof {job.cage} s={job.separation}"
         else:
             what = f"query {job.cage} s={job.separation} trial={job.trial}"

@@ -18,7 +18,16 @@ from pathlib import Path
 from .checkpoint import ROWS_FILE, Checkpoint, key_of, read_rows, row_key  # noqa: F401  (re-exported)
 from .cluster import ClusterPool
 from .errors import ConfigError
-from .jobs import PRELOAD, QueryJob, _execute_in_worker, execute, jobs_for, proof_job_for  # noqa: F401  (re-exported)
+from .jobs import (  # noqa: F401  (re-exported)
+    PRELOAD,
+    STOPPING_OUTCOMES,
+    ProofChainJob,
+    QueryJob,
+    _execute_in_worker,
+    execute,
+    jobs_for,
+    proof_job_for,
+)
 from .limits import DEFAULT_LIMITS
 from .progress import NORMAL, BatchProgress
 from .query import Verdict
@@ -26,9 +35,6 @@ from .rows import QueryRow
 from .search import make_search, separation_verdict, summarize
 
 log = logging.getLogger(__name__)
-
-#: Proof outcomes that end a cage's upward chain of proofs (:meth:`Runner._prove`).
-STOPPING_OUTCOMES = ("not_proven", "budget_exhausted")
 
 
 class Runner:
@@ -166,40 +172,41 @@ class Runner:
     def _prove(self, pool, checkpoint, cages, wanted, progress) -> tuple[dict, dict]:
         """Prove the separations that want it; ``(proven rows, proof fields of the others)`` by (cage, s).
 
-        Each cage's proofs go upwards, one separation at a time (the cages' next ones run side by side), and stop
-        at the first separation that is not proven: a wider cage is rarely proven where a tighter one was not, and
-        every failed proof costs up to its whole budget. Separations at or above a cage's lowest unproven one
-        (:attr:`proof_ceiling`, kept across rounds, so a bisection is not proven above it either) get no proof.
-        An invalid start does not stop the chain: the cage is not tight there, it is impossible.
+        Each cage's proofs go upwards in one worker (:class:`~cageplan.jobs.ProofChainJob`; the cages' chains run
+        side by side), each taking over the cells of the one before, and stop at the first separation that is
+        not proven: a wider cage is rarely proven where a tighter one was not, and every failed proof costs up
+        to its whole budget. Separations at or above a cage's lowest unproven one (:attr:`proof_ceiling`, kept
+        across rounds, so a bisection is not proven above it either) get no proof. An invalid start does not
+        stop the chain: the cage is not tight there, it is impossible.
         """
         done = checkpoint.done
         proven, fields = {}, {}
-        chains: dict[str, list[float]] = {}
+        chains = []
+        by_cage: dict[str, list[float]] = {}
         for name, separation in sorted(wanted, key=lambda item: item[1]):
             if cages[name].proof.runs_for(cages[name]):
-                chains.setdefault(name, []).append(separation)
-        while True:
+                by_cage.setdefault(name, []).append(separation)
+        for name, separations in by_cage.items():
             todo = []
-            for name, queue in chains.items():
-                while queue and queue[0] < self.proof_ceiling.get(name, math.inf):
-                    separation = queue.pop(0)
-                    job = proof_job_for(cages[name], separation)
-                    earlier = done.get(job.key)
-                    if earlier is None:
-                        todo.append(job)
-                        break
-                    # resumed: the trial-0 row says what the proof found
-                    if earlier.verdict is Verdict.PROVEN:
-                        proven[(name, separation)] = earlier
-                        self.reused += 1
-                        progress.update(earlier, reused=True)
-                    elif earlier.proof in STOPPING_OUTCOMES:
-                        self._lower_ceiling(name, separation)
-            if not todo:
-                break
-            jobs = {job.key: job for job in todo}
-            for record in pool.map_unordered(todo):
-                job = jobs[record.job_key]
+            for separation in separations:
+                if separation >= self.proof_ceiling.get(name, math.inf):
+                    break
+                job = proof_job_for(cages[name], separation)
+                earlier = done.get(job.key)
+                if earlier is None:
+                    todo.append(job)
+                elif earlier.verdict is Verdict.PROVEN:  # resumed: the trial-0 row says what the proof found
+                    proven[(name, separation)] = earlier
+                    self.reused += 1
+                    progress.update(earlier, reused=True)
+                elif earlier.proof in STOPPING_OUTCOMES:
+                    self._lower_ceiling(name, separation)
+            if todo:
+                chains.append(ProofChainJob(tuple(todo)))
+        proofs = {job.key: job for chain in chains for job in chain.proofs}
+        for records in pool.map_unordered(chains):
+            for record in records:
+                job = proofs[record.job_key]
                 if record.proven:
                     checkpoint.append(record.row)
                     progress.update(record.row)

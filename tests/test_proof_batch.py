@@ -48,6 +48,9 @@ def test_separations_below_the_threshold_are_proven_and_run_no_planner(batch):
     result, _ = batch
     rows = {(r.separation, r.trial): r for r in result.rows}
     assert rows[(20.0, 0)].proof == "invalid_start"  # the pins cut into the ball; the chain goes on above it
+    assert rows[(33.0, 0)].message.endswith(
+        "cells taken over from the previous separation; no planner ran at this separation"
+    )  # one worker proves the cage upwards, each proof reusing the cells of the one before
     for s in (28.0, 33.0):
         assert rows[(s, 0)].verdict is Verdict.PROVEN and rows[(s, 0)].proof == "proven"
         assert rows[(s, 0)].planner == "proof" and rows[(s, 0)].states_checked == 0

@@ -10,9 +10,10 @@ never reaches the escape query's far region. The modules:
 - :mod:`~cageplan.proof.classify`: the blocked / free / mixed test and its soundness;
 - :mod:`~cageplan.proof.symmetry`: axial cores of a scene, for a proof over a half-plane of positions;
 - :mod:`~cageplan.proof.flood`: adaptive cells and the lazy flood from the start;
-- :mod:`~cageplan.proof.prove`: the entry point, settings and result.
+- :mod:`~cageplan.proof.prove`: the entry point, settings and result; :class:`ProofChain` proves one object at
+  a sequence of separations, each proof taking over the cells of the one before.
 """
 
-from .prove import ProofOutcome, ProofResult, ProofSettings, central_ball, far_region, prove_cage
+from .prove import ProofChain, ProofOutcome, ProofResult, ProofSettings, central_ball, far_region, prove_cage
 
-__all__ = ["ProofOutcome", "ProofResult", "ProofSettings", "central_ball", "far_region", "prove_cage"]
+__all__ = ["ProofChain", "ProofOutcome", "ProofResult", "ProofSettings", "central_ball", "far_region", "prove_cage"]

@@ -183,7 +183,7 @@ class Classifier:
         bits[:, : len(self.spheres)] = True
         return np.packbits(bits, axis=1, bitorder="little").view(np.uint64).reshape(len(self.field), self.words)
 
-    def classify(self, lower, upper, rotations, theta, masks) -> Classification:
+    def classify(self, lower, upper, rotations, theta, masks, split_axes: bool = True) -> Classification:
         """Classify cells.
 
         Parameters
@@ -196,6 +196,9 @@ class Classifier:
             Rotation radii (angles).
         masks : (n, k, w) uint64
             The pairs that may still block (the parents' masks).
+        split_axes : bool
+            Choose each mixed cell's split axis (``False``: :attr:`Classification.axis` is 0, for cells that are
+            split already).
 
         Returns
         -------
@@ -208,6 +211,7 @@ class Classifier:
                 rotations[i : i + CLASSIFY_CHUNK],
                 theta[i : i + CLASSIFY_CHUNK],
                 masks[i : i + CLASSIFY_CHUNK],
+                split_axes,
             )
             for i in range(0, len(lower), CLASSIFY_CHUNK)
         ]
@@ -216,7 +220,7 @@ class Classifier:
         names = ("status", "masks", "axis", "uncertainty", "depth")
         return Classification(*(np.concatenate([getattr(p, name) for p in parts]) for name in names))
 
-    def _classify(self, lower, upper, rotations, theta, masks) -> Classification:
+    def _classify(self, lower, upper, rotations, theta, masks, split_axes: bool) -> Classification:
         c, rho = self.spheres.centres, self.spheres.radii
         n, m = len(lower), len(rho)
         lever = np.linalg.norm(c, axis=1)
@@ -247,6 +251,9 @@ class Classifier:
                 deepest[owners[starts]] = np.maximum(deepest[owners[starts]], reach_in)
             cell, lo, hi, move = cell[active], lo[active], hi[active], move[active]
             spread = 0.5 * (above[active] - below[active]) + move
+            if not split_axes:
+                np.maximum.at(worst, cell, spread)
+                continue
             # the pair of largest uncertainty of each cell, over the obstacles so far, decides the split axis
             order = np.lexsort((-spread, cell))
             first = order[np.concatenate([[True], cell[order][1:] != cell[order][:-1]])] if len(order) else order

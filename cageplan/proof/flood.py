@@ -126,6 +126,7 @@ _FIELDS = (
     "far",
     "nb_start",
     "nb_count",
+    "stale",
 )
 #: Fields whose empty value is -1 (indices).
 _INDEX_FIELDS = ("child", "parent", "via", "nb_start")
@@ -330,6 +331,8 @@ class CellTree:
         # remembered neighbours: entries nb_start .. nb_start + nb_count of the store (nb_start -1: none)
         self.nb_start = np.full(capacity, -1, dtype=np.int64)
         self.nb_count = np.zeros(capacity, dtype=np.int64)
+        # reseated (:meth:`reseat`): the masks are another scene's, so the parent is classified first
+        self.stale = np.zeros(capacity, dtype=bool)
         self.nb_store = np.zeros(INITIAL_CAPACITY, dtype=np.int32)
         self.nb_used = 0
         self.size = 0
@@ -398,17 +401,80 @@ class CellTree:
         half = 0.5 * np.linalg.norm(self.extents(ids) * self.frame.unit, axis=1)
         return half + chords(self.theta(ids)) * self.lever
 
-    def classify(self, ids: np.ndarray) -> None:
-        """Classify the cells of ``ids`` that are still unknown."""
+    def reseat(self, classifier: Classifier, start_position, start_rotation) -> int:
+        """Take the tree over to another scene of the same object: its cells, splits, depth targets and neighbour
+        lists stay, every classification is forgotten.
+
+        Sound because nothing kept depends on the obstacles: the leaves still partition the frame's root box
+        times the rotation domain (any partition serves the flood's argument), adjacency and neighbour lists are
+        geometry of the cells alone, and cells outside the symmetry's domain stay excluded. Every cell is
+        classified again against the new obstacles, top-down (:meth:`classify`), so each gets its masks from
+        its parent's new classification as a freshly split cell would. The targets only decide how far cells
+        are split, which is a matter of cost and tightness.
+
+        Parameters
+        ----------
+        classifier : Classifier
+            The new scene's (the same inner spheres: the masks index them).
+        start_position : (3,) float
+        start_rotation : (3, 3) float
+
+        Returns
+        -------
+        kept : int
+            Cells taken over.
+        """
+        if len(classifier.spheres) != len(self.classifier.spheres) or len(classifier.field) != len(
+            self.classifier.field
+        ):
+            raise ValueError(
+                f"a reseated tree needs as many spheres and obstacles: got {len(classifier.spheres)} and "
+                f"{len(classifier.field)}, expected {len(self.classifier.spheres)} and {len(self.classifier.field)}"
+            )
+        n = self.size
+        self.classifier = classifier
+        self.start_position = np.asarray(start_position, dtype=np.float64)
+        self.start_facet, self.start_coords = self.grid.representative(np.asarray(start_rotation, dtype=np.float64))
+        excluded = self.status[:n] == CellStatus.EXCLUDED
+        self.status[:n] = np.where(excluded, CellStatus.EXCLUDED, CellStatus.UNKNOWN)
+        self.masks[self.roots] = classifier.full_mask()
+        self.stale[:n] = True
+        self.stale[self.roots] = False
+        self.visit[:n], self.queued[:n], self.via[:n] = 0, 0, -1
+        self.axis[:n], self.uncertainty[:n], self.depth[:n] = 0, 0.0, 0.0
+        return n
+
+    def classify(self, ids: np.ndarray, split_axes: bool = True) -> None:
+        """Classify the cells of ``ids`` that are still unknown (a reseated cell after its parent; ``split_axes``:
+        choose split axes, which cells split already do not need)."""
         ids = ids[self.status[ids] == CellStatus.UNKNOWN]
         if len(ids) == 0:
             return
+        stale = ids[self.stale[ids]]
+        if len(stale):
+            self._inherit(stale)
+            ids = ids[self.status[ids] == CellStatus.UNKNOWN]
+            if len(ids) == 0:
+                return
         lower, upper = self.boxes(ids)
         result = self.classifier.classify(
-            lower, upper, self.grid.matrices(self._centres(ids)), self.theta(ids), self.masks[ids]
+            lower, upper, self.grid.matrices(self._centres(ids)), self.theta(ids), self.masks[ids], split_axes
         )
         self.status[ids], self.masks[ids] = result.status, result.masks
         self.axis[ids], self.uncertainty[ids], self.depth[ids] = result.axis, result.uncertainty, result.depth
+
+    def _inherit(self, ids: np.ndarray) -> None:
+        """Masks of reseated cells (never roots) from their parents, classified first: the cells of a blocked
+        parent are blocked and those of a free one free (the tests bound distances over the parent's poses, which
+        include theirs), as their classification would find."""
+        parents = np.unique(self.parent[ids])
+        self.classify(parents, split_axes=False)
+        self.stale[ids] = False
+        above = self.parent[ids]
+        self.masks[ids] = self.masks[above]
+        inherited = self.status[above]
+        for status in (CellStatus.BLOCKED, CellStatus.FREE):
+            self.status[ids[inherited == status]] = status
 
     def reaches(self, ids: np.ndarray, centre: np.ndarray, radius: float) -> np.ndarray:
         """Whether boxes have a point at least ``radius`` from ``centre`` (may reach the far region)."""

@@ -84,6 +84,8 @@ LEAK_SEEDS = 4
 LEAK_CERTIFY_STEPS = 500
 #: The root box's half-width exceeds the far sphere's radius by this fraction, so the box contains the sphere.
 ROOT_MARGIN = 1e-6
+#: A :class:`ProofChain`'s first root box, in far-region radii: room for the wider separations after it.
+CHAIN_FRAME_GROWTH = 2.0
 
 
 class ProofOutcome(enum.Enum):
@@ -152,7 +154,10 @@ class ProofResult:
         (``h`` a box's half-diagonal, ``θ`` its rotation cell's radius, ``L`` the object radius): how far an object
         point can move within the coarsest such cell. 0 when it counted none.
     cells : int
-        Cells created (all stages).
+        Cells created (all stages), cells taken over from the previous separation of a :class:`ProofChain`
+        included.
+    reused_cells : int
+        Of them, cells taken over (their splits, targets and neighbour lists; classified again).
     visited : int
         Cells in the start's component in the last flood.
     mixed_visited : int
@@ -193,6 +198,7 @@ class ProofResult:
     stage: str = ""
     message: str = ""
     history: tuple = ()
+    reused_cells: int = 0
 
     @property
     def proven(self) -> bool:
@@ -316,6 +322,62 @@ def prove_cage(
     -------
     result : ProofResult
     """
+    return _prove(scene, settings, tolerances, None, 1.0)
+
+
+class ProofChain:
+    """Proofs of one object at a sequence of separations, each taking over the cells of the one before.
+
+    A stage's tree (:class:`~cageplan.proof.flood.CellTree`) is reseated in the next scene
+    (:meth:`~cageplan.proof.flood.CellTree.reseat`: its cells, splits, depth targets and neighbour lists stay;
+    every cell is classified again against the moved obstacles) when that scene allows it: the same object and
+    inner spheres, the same obstacles by count, a root box that holds the new far region (the first root box is
+    :data:`CHAIN_FRAME_GROWTH` times the far region, so that wider separations still fit), and for the axial
+    stage the same axis. Otherwise the stage starts from its roots, as :func:`prove_cage` does. A tree that has
+    grown past half of ``max_cells`` is not taken over.
+
+    Parameters
+    ----------
+    settings : ProofSettings
+    tolerances : Tolerances
+    """
+
+    def __init__(self, settings: ProofSettings = ProofSettings(), tolerances: Tolerances = DEFAULT_TOLERANCES):
+        self.settings, self.tolerances = settings, tolerances
+        self._trees: dict = {}
+
+    @property
+    def trees(self) -> dict:
+        """The last proof's trees by stage name (``central``, ``axial``, ``full``)."""
+        return {name: kept[0] for name, kept in self._trees.items()}
+
+    def prove(self, scene: Scene) -> ProofResult:
+        """Prove the cage of ``scene`` (see :func:`prove_cage`), reusing the previous proof's cells."""
+        return _prove(scene, self.settings, self.tolerances, self._trees, CHAIN_FRAME_GROWTH)
+
+
+def _reusable(memory, name, spheres, grid, centre, radius, axial) -> CellTree | None:
+    """The remembered tree of stage ``name`` if it can be reseated for this goal (see :class:`ProofChain`)."""
+    if memory is None or name not in memory:
+        return None
+    tree, kept_spheres, max_cells = memory[name]
+    frame = tree.frame
+    fits = np.linalg.norm(np.asarray(centre) - frame.centre) + radius * (1.0 + ROOT_MARGIN) <= frame.half
+    same = (
+        tree.grid.kind is grid.kind
+        and tree.grid.flip == grid.flip
+        and np.array_equal(tree.grid.group, grid.group)
+        and np.array_equal(kept_spheres.centres, spheres.centres)
+        and np.array_equal(kept_spheres.radii, spheres.radii)
+    )
+    on_axis = not axial or bool(np.all(frame.centre[:2] == np.asarray(centre)[:2]))
+    if fits and same and on_axis and tree.size <= max_cells // 2:
+        return tree
+    return None
+
+
+def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
+    """:func:`prove_cage`, taking over and leaving trees in ``memory`` (``None``: none) by stage."""
     began = time.perf_counter()
     deadline = began + settings.budget_s
     L = scene.object_radius
@@ -374,7 +436,7 @@ def prove_cage(
         )
         stages.append(("axial", spheres, grid, reduction.field, reduction, AXIAL_STAGE_SHARE))
     stages.append(("full", spheres, grid, field, None, 1.0))
-    cells = passes = memory = 0
+    cells = passes = memory_bytes = reused = 0
     for name, used, stage_grid, stage_field, stage_reduction, share in stages:
         now = time.perf_counter()
         stage_deadline = now + share * max(0.0, deadline - now)
@@ -383,18 +445,27 @@ def prove_cage(
             goal = (stage_reduction.centre, stage_reduction.radius)
         else:
             stage_position, stage_rotation, goal = position, rotation, (center, radius)
-        tree = CellTree(
-            TranslationFrame(np.asarray(goal[0], dtype=np.float64), goal[1] * (1.0 + ROOT_MARGIN)),
-            stage_grid,
-            Classifier(used, stage_field),
-            stage_position,
-            stage_rotation,
-            target=coarse,
-            axial=stage_reduction is not None,
-            lever=L,
-        )
+        classifier = Classifier(used, stage_field)
+        axial = stage_reduction is not None
+        tree = _reusable(memory, name, used, stage_grid, goal[0], goal[1], axial)
+        if tree is not None:
+            reused += tree.reseat(classifier, stage_position, stage_rotation)
+        else:
+            tree = CellTree(
+                TranslationFrame(np.asarray(goal[0], dtype=np.float64), goal[1] * growth * (1.0 + ROOT_MARGIN)),
+                stage_grid,
+                classifier,
+                stage_position,
+                stage_rotation,
+                target=coarse,
+                axial=axial,
+                lever=L,
+            )
         stage = _attempt(tree, settings, finest, goal, stage_deadline, leak_check)
-        cells, passes, memory = cells + tree.size, passes + len(stage.history), max(memory, tree.memory_bytes)
+        if memory is not None:
+            memory[name] = (tree, used, settings.max_cells)
+        cells, passes = cells + tree.size, passes + len(stage.history)
+        memory_bytes = max(memory_bytes, tree.memory_bytes)
         log.info("proof stage %s: %s, %d cells, %d floods", name, stage.outcome.value, tree.size, len(stage.history))
         if stage.outcome in (ProofOutcome.PROVEN, ProofOutcome.INVALID_START):
             break
@@ -416,6 +487,8 @@ def prove_cage(
             "not proven: a leak to the far region runs through cells no refinement will split "
             f"(free, or mixed at the minimum size {finest:.3g})"
         )
+    if reused:
+        message += f"; {reused} cells taken over from the previous separation"
     return ProofResult(
         stage.outcome,
         cells=cells,
@@ -423,7 +496,7 @@ def prove_cage(
         mixed_visited=last.mixed_visited,
         passes=passes,
         time_s=time.perf_counter() - began,
-        memory_bytes=memory,
+        memory_bytes=memory_bytes,
         spheres=len(stage.tree.classifier.spheres),
         rotation=stage.tree.grid.kind.value,
         symmetry=stage.tree.grid.order,
@@ -431,8 +504,9 @@ def prove_cage(
         message=message,
         history=stage.history,
         slack=last.motion,
+        reused_cells=reused,
         **common,
     )
 
 
-__all__ = ["ProofOutcome", "ProofResult", "ProofSettings", "central_ball", "far_region", "prove_cage"]
+__all__ = ["ProofChain", "ProofOutcome", "ProofResult", "ProofSettings", "central_ball", "far_region", "prove_cage"]
