@@ -26,7 +26,9 @@ def test_a_chain_proves_below_the_threshold_and_never_above_it_in_either_directi
         ProofOutcome.NOT_PROVEN,
         ProofOutcome.PROVEN,
     ]
-    assert results[0].reused_cells == 0 and all(r.reused_cells > 0 for r in results[1:])
+    assert results[0].reused_cells == 0 and results[1].reused_cells > 0 and results[3].reused_cells > 0
+    # not proven by the reseated tree, so proven again from the roots: never less tight than a fresh proof
+    assert results[2].reused_cells == 0 and "reseated, did not prove it" in results[2].message
     assert all(r.cells >= r.reused_cells for r in results)
     fresh = [prove_cage(scenes.sphere_four_pins(s), SETTINGS).outcome for s in separations]
     assert [r.outcome for r in results] == fresh

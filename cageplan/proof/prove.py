@@ -42,7 +42,7 @@ from __future__ import annotations
 import enum
 import logging
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -84,8 +84,14 @@ LEAK_SEEDS = 4
 LEAK_CERTIFY_STEPS = 500
 #: The root box's half-width exceeds the far sphere's radius by this fraction, so the box contains the sphere.
 ROOT_MARGIN = 1e-6
-#: A :class:`ProofChain`'s first root box, in far-region radii: room for the wider separations after it.
+#: A :class:`ProofChain`'s first root box, in far-region radii: room for the wider separations after it. A power
+#: of two keeps the cell boundaries of a single proof's dyadic grid (at 1.5 the torus under a fingertip took 3x
+#: the cells).
 CHAIN_FRAME_GROWTH = 2.0
+#: A reseated tree may grow to this many times the cells it took over (and at least :data:`REUSE_CELL_FLOOR`)
+#: before it is dropped for a fresh one: a tree that must grow that much gains little from what it kept.
+REUSE_CELL_FACTOR = 4
+REUSE_CELL_FLOOR = 50_000
 
 
 class ProofOutcome(enum.Enum):
@@ -334,7 +340,11 @@ class ProofChain:
     inner spheres, the same obstacles by count, a root box that holds the new far region (the first root box is
     :data:`CHAIN_FRAME_GROWTH` times the far region, so that wider separations still fit), and for the axial
     stage the same axis. Otherwise the stage starts from its roots, as :func:`prove_cage` does. A tree that has
-    grown past half of ``max_cells`` is not taken over.
+    grown past half of ``max_cells`` is not taken over. A reseated tree that does not prove the cage (unless a
+    certified free leak shows that nothing can), or grows past :data:`REUSE_CELL_FACTOR` times the cells it took
+    over, is dropped for a fresh one within the same budget: its splits were chosen for another scene, and on the
+    torus under a low palm a chain's tree left a leak at 0.9375 of the threshold that a fresh tree closed. A chain
+    is therefore never less tight than fresh proofs with the time left.
 
     Parameters
     ----------
@@ -436,7 +446,7 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
         )
         stages.append(("axial", spheres, grid, reduction.field, reduction, AXIAL_STAGE_SHARE))
     stages.append(("full", spheres, grid, field, None, 1.0))
-    cells = passes = memory_bytes = reused = 0
+    cells = passes = memory_bytes = reused = abandoned = 0
     for name, used, stage_grid, stage_field, stage_reduction, share in stages:
         now = time.perf_counter()
         stage_deadline = now + share * max(0.0, deadline - now)
@@ -448,9 +458,26 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
         classifier = Classifier(used, stage_field)
         axial = stage_reduction is not None
         tree = _reusable(memory, name, used, stage_grid, goal[0], goal[1], axial)
+        stage = None
         if tree is not None:
-            reused += tree.reseat(classifier, stage_position, stage_rotation)
-        else:
+            kept = tree.reseat(classifier, stage_position, stage_rotation)
+            # a reseated tree that does not prove the cage, or grows far past its size, is dropped for a fresh one
+            # within the same budget (see ProofChain): its splits were chosen for another scene
+            limit = min(settings.max_cells, max(REUSE_CELL_FACTOR * kept, REUSE_CELL_FLOOR))
+            stage = _attempt(tree, replace(settings, max_cells=limit), finest, goal, stage_deadline, leak_check)
+            settled = stage.outcome in (ProofOutcome.PROVEN, ProofOutcome.INVALID_START) or stage.leaked
+            if settled or time.perf_counter() >= stage_deadline:
+                reused += kept
+            else:
+                log.info(
+                    "proof stage %s: the reseated tree ended %s at %d cells; starting a fresh one",
+                    name,
+                    stage.outcome.value,
+                    tree.size,
+                )
+                cells, passes, abandoned = cells + tree.size, passes + len(stage.history), tree.size
+                stage = None
+        if stage is None:
             tree = CellTree(
                 TranslationFrame(np.asarray(goal[0], dtype=np.float64), goal[1] * growth * (1.0 + ROOT_MARGIN)),
                 stage_grid,
@@ -461,7 +488,7 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
                 axial=axial,
                 lever=L,
             )
-        stage = _attempt(tree, settings, finest, goal, stage_deadline, leak_check)
+            stage = _attempt(tree, settings, finest, goal, stage_deadline, leak_check)
         if memory is not None:
             memory[name] = (tree, used, settings.max_cells)
         cells, passes = cells + tree.size, passes + len(stage.history)
@@ -489,6 +516,8 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
         )
     if reused:
         message += f"; {reused} cells taken over from the previous separation"
+    if abandoned:
+        message += f"; the previous separation's cells, reseated, did not prove it ({abandoned} cells): started over"
     return ProofResult(
         stage.outcome,
         cells=cells,
