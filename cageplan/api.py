@@ -208,6 +208,7 @@ def verify(
             progress=progress,
             scheduler=scheduler,
             verbosity=verbosity,
+            pictures=plots,
         )
         summaries, rows = runner.run()
         write_outputs(

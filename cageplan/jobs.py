@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from .query import QuerySettings, Space, Verdict, run_query
 from .rows import QueryRow, row_key
@@ -103,12 +103,16 @@ class ProofRecord:
         ``proof_time_s``), for the trial-0 row of a separation that was not proven.
     row : QueryRow or None
         The separation's one row when it was proven (verdict ``proven``), else ``None``.
+    picture : bytes or None
+        A PNG of the proof's component (:mod:`cageplan.proof.picture`): on the largest proven separation of a
+        :class:`ProofChainJob` that asked for one.
     """
 
     job_key: tuple
     outcome: str
     fields: tuple
     row: QueryRow | None = None
+    picture: bytes | None = None
 
     @property
     def proven(self) -> bool:
@@ -130,9 +134,13 @@ class ProofChainJob:
     ----------
     proofs : tuple of ProofJob
         One cage's, by increasing separation.
+    lengths : (str, float)
+        The display unit and its scale from config units, for the picture of the largest proven separation
+        (:mod:`cageplan.proof.picture`; ``None``: no picture).
     """
 
     proofs: tuple
+    lengths: tuple | None = None
 
     @property
     def cage(self) -> str:
@@ -301,12 +309,42 @@ def _execute_chain(job: ProofChainJob) -> tuple:
     from .proof import ProofChain
 
     chain = ProofChain(job.proofs[0].settings)
-    records = []
+    records, shown = [], None
+
+    def prove(scene):
+        nonlocal shown
+        result = chain.prove(scene)
+        if result.proven and job.lengths is not None:
+            from .proof import far_region
+            from .proof.picture import component_of
+
+            centre, radius = far_region(scene)
+            shown = (len(records), scene, component_of(chain.trees[result.stage], centre, radius, scene.separation))
+        return result
+
     for proof in job.proofs:
-        records.append(_execute_proof(proof, chain.prove))
+        records.append(_execute_proof(proof, prove))
         if records[-1].outcome in STOPPING_OUTCOMES:
             break
+    if shown is not None:
+        index, scene, component = shown
+        records[index] = replace(records[index], picture=_component_png(component, scene, job.lengths))
     return tuple(records)
+
+
+def _component_png(component, scene, lengths: tuple) -> bytes | None:
+    """The picture of a proof's component as PNG bytes (``None`` if it cannot be drawn: the proof stands)."""
+    import io
+
+    from .proof.picture import plot_component
+
+    buffer = io.BytesIO()
+    try:
+        plot_component(component, scene, buffer, units=lengths[0], scale=lengths[1])
+    except Exception:  # a picture must never cost a proof
+        log.exception("the picture of a proof failed")
+        return None
+    return buffer.getvalue()
 
 
 def _execute_proof(job: ProofJob, prove=None) -> ProofRecord:

@@ -53,6 +53,9 @@ class Runner:
     scheduler : str or None
         Address of a dask.distributed scheduler: the queries run on its
         workers instead of a local pool (:class:`~cageplan.cluster.ClusterPool`).
+    pictures : bool
+        Draw ``plots/<cage>-proof.png``, the component of the largest proven separation
+        (:mod:`cageplan.proof.picture`).
     """
 
     def __init__(
@@ -66,6 +69,7 @@ class Runner:
         overwrite: bool = False,
         max_queries: int = DEFAULT_LIMITS.queries,
         verbosity: int = NORMAL,
+        pictures: bool = True,
     ):
         self.config = config
         self.out_dir = Path(out_dir)
@@ -76,10 +80,13 @@ class Runner:
         self.progress_stream = progress
         self.verbosity = verbosity
         self.scheduler = scheduler
+        self.pictures = pictures
         self.reused = 0
         self.foreign = 0
         #: Per cage, the lowest separation whose proof did not prove it: no proof runs at or above it.
         self.proof_ceiling: dict[str, float] = {}
+        #: Per cage, the separation whose proof picture ``plots/<cage>-proof.png`` shows.
+        self.proof_pictures: dict[str, float] = {}
 
     def run(self) -> tuple[list, list[QueryRow]]:
         """Run the batch.
@@ -103,6 +110,9 @@ class Runner:
             return self._run(checkpoint)
 
     def _run(self, checkpoint: Checkpoint) -> tuple[list, list[QueryRow]]:
+        if not self.resume:  # a proof picture of an earlier run must not stand for this one's
+            for cage in self.config.cages:
+                (self.out_dir / "plots" / f"{cage.name}-proof.png").unlink(missing_ok=True)
         searches = {cage.name: make_search(cage) for cage in self.config.cages}
         cages = {cage.name: cage for cage in self.config.cages}
         collected: dict[str, list[QueryRow]] = {name: [] for name in cages}
@@ -202,7 +212,8 @@ class Runner:
                 elif earlier.proof in STOPPING_OUTCOMES:
                     self._lower_ceiling(name, separation)
             if todo:
-                chains.append(ProofChainJob(tuple(todo)))
+                lengths = (self.config.lengths.display, self.config.lengths.scale) if self.pictures else None
+                chains.append(ProofChainJob(tuple(todo), lengths))
         proofs = {job.key: job for chain in chains for job in chain.proofs}
         for records in pool.map_unordered(chains):
             for record in records:
@@ -211,11 +222,22 @@ class Runner:
                     checkpoint.append(record.row)
                     progress.update(record.row)
                     proven[(job.cage, job.separation)] = record.row
+                    if record.picture is not None:
+                        self._keep_picture(job.cage, job.separation, record.picture)
                 else:
                     fields[(job.cage, job.separation)] = record.fields
                     if record.outcome in STOPPING_OUTCOMES:
                         self._lower_ceiling(job.cage, job.separation)
         return proven, fields
+
+    def _keep_picture(self, cage: str, separation: float, png: bytes) -> None:
+        """Write ``plots/<cage>-proof.png``, the picture of the largest separation proven so far in this run."""
+        if separation < self.proof_pictures.get(cage, -math.inf):
+            return
+        self.proof_pictures[cage] = separation
+        path = self.out_dir / "plots" / f"{cage}-proof.png"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(png)
 
     def _lower_ceiling(self, cage: str, separation: float) -> None:
         self.proof_ceiling[cage] = min(self.proof_ceiling.get(cage, math.inf), separation)

@@ -41,7 +41,7 @@ cages:
 def batch(tmp_path_factory):
     folder = tmp_path_factory.mktemp("proof")
     (folder / "pins.yaml").write_text(SPHERE_AMONG_PINS)
-    return verify(load_config(folder / "pins.yaml"), out=folder / "out", workers=2), folder
+    return verify(load_config(folder / "pins.yaml"), out=folder / "out", workers=2, plots=True), folder
 
 
 def test_separations_below_the_threshold_are_proven_and_run_no_planner(batch):
@@ -70,6 +70,9 @@ def test_the_summary_states_the_three_levels_and_resume_proves_nothing_twice(bat
     markdown = (folder / "out" / "summary.md").read_text()
     assert "The three levels read: proven up to `proven_caged_max` ≤ `caged_max` (evidence) < `escape_min`" in markdown
     assert "| pins | ball | custom | — | 33.00 | 38.00 | yes | 8 |" in markdown
+    # the picture of the largest proven separation's component, written when its proof finished
+    assert (folder / "out" / "plots" / "pins-proof.png").read_bytes()[:4] == b"\x89PNG"
+    assert "plots/pins-proof.png" in markdown
     again = verify(load_config(folder / "pins.yaml"), out=folder / "out", workers=1, resume=True)
     assert [r.to_dict() for r in again.rows] == [r.to_dict() for r in result.rows]
 

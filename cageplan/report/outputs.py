@@ -92,6 +92,9 @@ def write_outputs(
             shown = summary.caged_max if summary.caged_max is not None else summary.escape_min
             if setup_plot(cage.type, cage.family, out_dir / setup, shown) is not None:
                 plot_paths[summary.cage].append(setup.as_posix())
+            proof = Path("plots") / f"{summary.cage}-proof.png"  # written by the runner when a proof succeeds
+            if summary.proven_caged_max is not None and (out_dir / proof).exists():
+                plot_paths[summary.cage].append(proof.as_posix())
         if len(summaries) > 1:
             overview = (Path("plots") / "overview.png").as_posix()
             plot_overview(summaries, out_dir / overview)
