@@ -31,13 +31,34 @@ Measured (2 cores shared with other jobs, load average 3.5 to 4.6 during the run
 | torus | 0.75 (0.75) | 4.3 / 16.7 s (120 s); axial stage | 241687 | 102.5 MB |
 | torus-low | 0.938 (0.75) | 1.1 / 6.9 s (120 s); axial stage | 89951 | 19.4 MB |
 | cube | 0.988 (0.8) | 0.9 / 120 s (120 s); 0.994 runs out of time | 138523 | 79.6 MB |
-| nut | 0 (0.8) | 122 / 123 s (120 s); budget at 0.8, 0.9, 0.95 | 1621250 | 407 MB |
+| nut | 0 (0.8) | 122 / 123 s (120 s); budget at 0.8, 0.9, 0.95; no group | 1621250 | 407 MB |
+| nut | 0 (0.8) | 120.2 / 120.8 s (120 s); budget at 0.8, 0.9, 0.95; D6, load 2.9 to 4.7 | 647185 | 231 MB |
 | scissors | 0 (0.6) | 2.4 / 2.5 s (300 s); not proven (leak) at 0.6, 0.8 | 34608 | 4.2 MB |
 
-The nut is six-dimensional (a mesh: no symmetry group) and thin everywhere: at 0.8 the first flood (target
-1.2 mm) had split its cells to 0.55 mm boxes and 1.5 degree rotation cells, and 923k cells did not finish it. The
-scissors' 64 inner spheres leave the handle ring open, so free cells join the start to the far region; with 256
-spheres (239 kept) the leak closes, and the 1.6 mm level ran out of 120 s at 2.2M cells and 650 MB.
+The nut is six-dimensional and thin everywhere. Without a symmetry group, at 0.8 the first flood (target 1.2 mm)
+had split its cells to 0.55 mm boxes and 1.5 degree rotation cells, and 923k cells did not finish it. Its mesh maps
+onto itself under the dihedral group D6 (12 rotations, :mod:`cageplan.proof.mesh_symmetry`; its 256-gon bore within
+3.5e-5 of the radius, the inner spheres shrunk into every image by at most 0.24 um), which the second row quotients
+out: the first flood still did not finish at any of the three separations (492k, 344k and 647k cells; 201, 109 and
+231 MB), nor at 0.8 with ``--budget-scale 2.5`` (300 s: 1.19M cells, 184k of them visited, all mixed, 330 MB).
+The fundamental domain is a twelfth of SO(3), so most rotation cells touch its boundary and their adjacency takes
+the maximum over the group: a profile of 60 s at 0.8 spent 45% of the time in the rotation adjacency of the
+neighbour lists (``RotationTable.adjacent``) against 13% in classifying cells, and cells were made at 4k/s against
+13k/s without the group at a similar load: per cell the quotient costs about three times as much, and since
+no first flood finished, with or without it, these runs do not say how many cells it saves.
+
+The scissors' 64 inner spheres leave the handle ring open, so free cells join the start to the far region; with 256
+spheres (239 kept) the leak closes, and the 1.6 mm level ran out of 120 s at 2.2M cells and 650 MB. Balls packed
+densely where the scan meets the finger (a 1 to 2 mm contact packing of 512 to 4096 balls, thinned to the 821
+that reach highest or lowest over 2 mm columns, plus the 56 global ones) also close the leak, but every 300 s
+attempt at 0.6 then ran out in the axial stage, at the 3.3 mm or the 1.6 mm level (1.5M to 3.9M cells, up to
+1.6 GB of cells), and at 900 s the 4M-cell cap stopped it in the 1.6 mm level. Why 0.6 is out of reach this way:
+at a level of target T a leak may push each ball T into the table and T into the finger, and the balls cover at
+best 9.4 mm of the 10.8 mm band at its thinnest, so a proof at 0.6 (tip 6.54 mm up) needs 9.4 - 6.54 > 2T, first
+met at the 1.05 mm level; cells grew about tenfold per halving (13k, 1.8M, more than 4M), so that level needs well
+over 10M cells (over 5 GB at 540 bytes a cell with 877 balls). At 0.8 the covered thickness would have to exceed
+8.72 + 2.1 mm, more than any packing reached. The contact packing itself (a 1 mm grid near the effectors) is also
+slow, and it is not part of cageplan.
 """
 
 from __future__ import annotations

@@ -36,6 +36,7 @@ from cageplan.proof.cells import (
     rotation_grid_for,
 )
 from cageplan.proof.classify import CellStatus, Classifier, chords
+from cageplan.proof.mesh_symmetry import object_rotation_grid
 from cageplan.proof.obstacles import ObstacleBound
 from cageplan.proof.spheres import depth_function, inner_spheres
 from cageplan.query import QuerySettings, Verdict, resolve_tolerances, run_query
@@ -269,7 +270,10 @@ def test_symmetry_groups_are_groups_and_shapes_get_theirs():
     assert rotation_grid_for(Shape.primitive("box", extents=[0.03, 0.03, 0.03])).order == 24
     assert rotation_grid_for(Shape.primitive("box", extents=[0.03, 0.02, 0.01])).order == 4
     assert rotation_grid_for(Shape.primitive("box", extents=[0.02, 0.02, 0.01])).order == 8
-    assert rotation_grid_for(Shape.from_mesh(trimesh.load(HEX_NUT))).order == 1
+    # a mesh gets the rotations that map it onto itself about its frame's origin (tests/test_mesh_symmetry.py):
+    # the raw nut file has its origin on the base, so only the six turns about its axis
+    assert rotation_grid_for(Shape.from_mesh(trimesh.load(HEX_NUT))).order == 1  # the primitives' rule
+    assert object_rotation_grid(Shape.from_mesh(trimesh.load(HEX_NUT))).order == 6
 
 
 @pytest.mark.parametrize("levels", [(2, 5), (4, 7)])

@@ -595,6 +595,9 @@ class RotationGrid:
 def rotation_grid_for(shape) -> RotationGrid:
     """The rotation grid a shape's symmetry allows.
 
+    Primitives get the group of their kind, other kinds none (a mesh's own group:
+    :func:`~cageplan.proof.mesh_symmetry.object_rotation_grid`).
+
     Parameters
     ----------
     shape : Shape

@@ -51,9 +51,10 @@ from ..query import QuerySettings, check_start, resolve_tolerances
 from ..scene import Scene
 from ..tolerances import DEFAULT_TOLERANCES, Tolerances
 from ..world import CollisionWorld
-from .cells import RotationGrid, RotationKind, TranslationFrame, rotation_grid_for
+from .cells import RotationGrid, RotationKind, TranslationFrame
 from .classify import Classifier
 from .flood import CellTree, PassOutcome, PassResult
+from .mesh_symmetry import object_rotation_grid, symmetric_spheres
 from .obstacles import ObstacleField
 from .spheres import DEFAULT_MAX_SPHERES, InnerSpheres, inner_spheres
 from .symmetry import axial_reduction
@@ -395,7 +396,7 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
     contact = resolved["contact_tolerance"]
     world = CollisionWorld(scene, contact=contact, margin=resolved["margin"])
     start = check_start(world, scene.object.name)
-    grid = rotation_grid_for(scene.object.shape)
+    grid = object_rotation_grid(scene.object.shape)
     finest = settings.min_cell if settings.min_cell is not None else DEFAULT_MIN_CELL * L
     common = dict(contact_tolerance=contact, min_cell=finest)
 
@@ -421,7 +422,10 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
     if np.linalg.norm(position - center) >= radius:
         return before_any_cell(ProofOutcome.NOT_PROVEN, "the start already lies in the far region")
     try:
-        spheres = inner_spheres(scene.object.shape.offset(-contact), max_spheres=settings.max_spheres)
+        certified = scene.object.shape.offset(-contact)
+        spheres = inner_spheres(certified, max_spheres=settings.max_spheres)
+        # the grid identifies R with R g: every ball must lie inside every image g O (mesh_symmetry.symmetric_spheres)
+        spheres = symmetric_spheres(spheres, certified, grid.group)
     except GeometryError as error:  # nothing to block with: the proof cannot start, which proves nothing
         return before_any_cell(ProofOutcome.NOT_PROVEN, f"not proven: no inner spheres ({error})")
     field = ObstacleField.from_scene(scene)

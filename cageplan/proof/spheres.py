@@ -19,6 +19,23 @@ collision checks see. How well they fill it decides how tight a proof can be.
   radius becomes the exact distance from the centre to the nearest triangle,
   and a centre the mesh does not contain is dropped. A watertight mesh is
   required (containment has no meaning otherwise).
+
+Symmetry
+--------
+With a symmetry group ``G`` (right multiplication, :mod:`cageplan.proof.cells`)
+the proof treats the object at ``R`` and at ``R g`` as the same, but a mesh's
+group is only checked to a tolerance (:mod:`cageplan.proof.mesh_symmetry`).
+:func:`~cageplan.proof.mesh_symmetry.symmetric_spheres` makes the balls sound for it anyway: each radius
+becomes ``min_g depth(g⁻¹ c_i)`` (the exact inside distance), so that
+``B(c_i, ρ_i) ⊂ g O`` for every ``g``, a ball whose centre some ``g⁻¹`` takes
+outside ``O`` is dropped. Derivation: ``G`` is a group, so this is
+``g S ⊂ O`` for every ``g`` (``S`` the union of the balls). A valid pose
+``(t, R)`` of a path has ``t + R O`` free, hence ``t + R g S`` free for every
+``g``: the balls do not collide at any representative ``R g`` of the pose, so
+no cell holding one is blocked, and the flood over the fundamental domain
+(whose adjacency joins cells modulo ``G``) follows the path as it follows it
+without symmetry. Only the blocked test uses the balls; a free or mixed call
+merely joins the over-approximation, so the clearance side needs nothing.
 """
 
 from __future__ import annotations
@@ -243,6 +260,88 @@ def _mesh_distances(mesh, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         gaps = np.linalg.norm(nearest - np.repeat(part, len(triangles), axis=0), axis=1)
         distance[start : start + chunk] = gaps.reshape(len(part), len(triangles)).min(axis=1)
     return distance, np.asarray(mesh.contains(points), dtype=bool)
+
+
+@dataclass(frozen=True, eq=False)
+class TriangleIndex:
+    """A mesh's triangles with their bounding boxes in an R-tree: exact point-mesh distances up to a cap.
+
+    A triangle within ``cap`` of a point ``p`` has its bounding box within ``cap`` of ``p`` in every coordinate, and
+    it lies in the ball of radius ``reach`` (its centroid's largest distance to a vertex) about its centroid. Only
+    the triangles whose box meets the cube of half-side ``cap`` about ``p`` (found by the R-tree) and that neither
+    the box's nor the ball's distance puts beyond the cap are measured (exactly, with
+    ``trimesh.triangles.closest_point``): the answer is the exact distance wherever that is below the cap, without
+    measuring every triangle as :func:`_mesh_distances` does. (``trimesh.proximity.closest_point`` sizes its search
+    box from an estimate, which is how it came to miss triangles; here the box is the cap.)
+
+    Attributes
+    ----------
+    triangles : (f, 3, 3) float
+    centroids : (f, 3) float
+    reach : (f,) float
+    lower, upper : (f, 3) float
+        Bounding boxes.
+    tree : rtree.index.Index
+        Over the boxes.
+    """
+
+    triangles: np.ndarray
+    centroids: np.ndarray
+    reach: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    tree: object
+
+    @classmethod
+    def of(cls, mesh) -> "TriangleIndex":
+        from trimesh.util import bounds_tree
+
+        triangles = np.asarray(mesh.triangles, dtype=np.float64)
+        centroids = triangles.mean(axis=1)
+        reach = np.linalg.norm(triangles - centroids[:, None, :], axis=2).max(axis=1)
+        lower, upper = triangles.min(axis=1), triangles.max(axis=1)
+        tree = bounds_tree(np.column_stack([lower, upper])) if len(triangles) else None
+        return cls(triangles, centroids, reach, lower, upper, tree)
+
+    def _pairs(self, points: np.ndarray, caps: np.ndarray, slack: float) -> tuple[np.ndarray, np.ndarray]:
+        """(point, triangle) pairs whose box meets the cube of half-side ``cap`` about the point (a superset)."""
+        reach = (caps + slack)[:, None]
+        which, counts = self.tree.intersection_v(points - reach, points + reach)
+        return np.repeat(np.arange(len(points)), counts.astype(np.int64)), np.asarray(which, dtype=np.int64)
+
+    def distances(self, points: np.ndarray, caps) -> np.ndarray:
+        """``min(cap, distance to the nearest triangle)`` per point.
+
+        Parameters
+        ----------
+        points : (n, 3) float
+        caps : (n,) float
+            Non-negative.
+
+        Returns
+        -------
+        distance : (n,) float
+        """
+        from trimesh.triangles import closest_point
+
+        points = np.asarray(points, dtype=np.float64)
+        caps = np.array(np.broadcast_to(np.asarray(caps, dtype=np.float64), (len(points),)))
+        out = caps.copy()
+        if len(points) == 0 or len(self.triangles) == 0:
+            return out
+        # rounding of the bounds: a triangle at the cap must never be skipped
+        slack = ROUNDING * (float(np.abs(self.centroids).max()) + float(self.reach.max()) + float(caps.max()))
+        who, which = self._pairs(points, caps, slack)
+        at = points[who]
+        ball = np.linalg.norm(at - self.centroids[which], axis=1) - self.reach[which]
+        box = np.linalg.norm(np.maximum(np.maximum(self.lower[which] - at, at - self.upper[which]), 0.0), axis=1)
+        keep = np.maximum(ball, box) <= caps[who] + slack
+        who, which = who[keep], which[keep]
+        for start in range(0, len(who), MESH_PAIRS):
+            w, t = who[start : start + MESH_PAIRS], which[start : start + MESH_PAIRS]
+            lengths = np.linalg.norm(closest_point(self.triangles[t], points[w]) - points[w], axis=1)
+            np.minimum.at(out, w, lengths)
+        return out
 
 
 def _verified(mesh, centres: np.ndarray, radii: np.ndarray) -> InnerSpheres:
