@@ -4,7 +4,7 @@ A proven cage is the statement that the cells the last flood visited (:meth:`~ca
 hold every pose the object can reach, and that none of them reaches the far region. Their translation boxes,
 projected onto a plane, show where the object's centre can go: free cells in green, mixed cells counted as free
 (the over-approximation's slack) in orange, with the obstacles cut by the plane through the start (grey), the
-start and the far region's circle.
+object's outline there (blue), the start and the far region's circle.
 The axial stage's cells live in the half-plane of radius and height about its axis
 (:mod:`cageplan.proof.symmetry`), which is what its picture shows.
 """
@@ -82,8 +82,10 @@ def component_of(tree, far_centre, far_radius: float, separation: float) -> Proo
     )
 
 
-def _cut(ax, body, origin, normal: int, a: int, b: int, scale: float, radial_about=None, colour="0.6") -> None:
-    """A body's cross-section by the plane through ``origin`` normal to axis ``normal``, filled."""
+def _cut(
+    ax, body, origin, normal: int, a: int, b: int, scale: float, radial_about=None, colour="0.6", filled=True
+) -> None:
+    """A body's cross-section by the plane through ``origin`` normal to axis ``normal`` (filled, or its outline)."""
     mesh = body.shape.to_trimesh().copy()
     mesh.apply_transform(body.pose)
     direction = np.zeros(3)
@@ -96,7 +98,10 @@ def _cut(ax, body, origin, normal: int, a: int, b: int, scale: float, radial_abo
         if radial_about is not None:  # the axial half-plane: radius about the vertical axis
             loop = loop.copy()
             loop[:, 0] = radial_about[0] + np.hypot(loop[:, 0] - radial_about[0], loop[:, 1] - radial_about[1])
-        ax.fill(loop[:, a] * scale, loop[:, b] * scale, facecolor=colour, alpha=0.45, edgecolor=colour, lw=0.8)
+        if filled:
+            ax.fill(loop[:, a] * scale, loop[:, b] * scale, facecolor=colour, alpha=0.45, edgecolor=colour, lw=0.8)
+        else:
+            ax.plot(loop[:, a] * scale, loop[:, b] * scale, color=colour, lw=1.2)
 
 
 def plot_component(component: ProofComponent, scene, path, units: str = "m", scale: float = 1.0) -> None:
@@ -141,7 +146,7 @@ def plot_component(component: ProofComponent, scene, path, units: str = "m", sca
         for body in scene.obstacles:  # cut through the start, normal to the view
             _cut(ax, body, component.start, normal, a, b, scale, axis)
         if not component.axial:  # the object itself, at its start
-            _cut(ax, scene.object, component.start, normal, a, b, scale, colour="tab:blue")
+            _cut(ax, scene.object, component.start, normal, a, b, scale, colour="tab:blue", filled=False)
         start = component.start * scale
         ax.plot(start[a], start[b], "k+", ms=10, mew=2, label="start")
         if not component.axial and b == 1:
