@@ -59,8 +59,8 @@ _MISSING_EXTRA = (
 
 
 def job_label(job) -> str:
-    """How messages name a query (the same words as the local pool's)."""
-    return f"{job.cage} s={job.separation} trial={job.trial}"
+    """How messages name a job, after the word "query" (the local pool's words, :attr:`QueryJob.label`)."""
+    return job.label.removeprefix("query ")
 
 
 class QueryHelper:

@@ -51,6 +51,11 @@ class QueryJob:
     def key(self) -> tuple:
         return row_key(self.cage, self.separation, self.trial, self.seed, self.config_hash)
 
+    @property
+    def label(self) -> str:
+        """How messages name the job (the local pool's and the cluster's alike)."""
+        return f"query {self.cage} s={self.separation} trial={self.trial}"
+
 
 @dataclass(frozen=True)
 class ProofJob:
@@ -86,6 +91,10 @@ class ProofJob:
     @property
     def key(self) -> tuple:
         return row_key(self.cage, self.separation, 0, self.seed, self.config_hash)
+
+    @property
+    def label(self) -> str:
+        return f"proof {self.cage} s={self.separation}"
 
 
 @dataclass(frozen=True)
@@ -143,16 +152,12 @@ class ProofChainJob:
     lengths: tuple | None = None
 
     @property
-    def cage(self) -> str:
-        return self.proofs[0].cage
-
-    @property
     def seed(self) -> int:
         return self.proofs[0].seed
 
     @property
-    def key(self) -> tuple:
-        return self.proofs[0].key
+    def label(self) -> str:
+        return f"proofs {self.proofs[0].cage} s={', '.join(f'{p.separation:g}' for p in self.proofs)}"
 
 
 def proof_job_for(cage, separation: float) -> ProofJob:
@@ -392,14 +397,8 @@ def _execute_in_worker(job):
     try:
         return execute(job)
     except Exception as exc:  # a crash in one query must not lose the batch
-        log.exception("query failed")
-        if isinstance(job, ProofChainJob):
-            what = f"proofs of {job.cage} at s={', '.join(f'{p.separation:g}' for p in job.proofs)}"
-        elif isinstance(job, ProofJob):
-            what = f"proof {job.cage} s={job.separation}"
-        else:
-            what = f"query {job.cage} s={job.separation} trial={job.trial}"
-        raise RuntimeError(f"{what} failed: {exc}") from None
+        log.exception("%s failed", job.label)
+        raise RuntimeError(f"{job.label} failed: {exc}") from None
 
 
 def _exact_hold(problem: tuple) -> str:

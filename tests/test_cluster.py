@@ -415,3 +415,21 @@ def test_scheduler_errors_say_what_to_do(write_config, tmp_path, capsys, monkeyp
         "error: --scheduler needs dask.distributed, which is not installed; "
         "install it with: pip install 'cageplan[distributed]'"
     )
+
+
+def test_proof_chains_run_on_the_cluster_and_give_the_local_rows(start_cluster, run_verify, tmp_path):
+    """Proofs travel to dask workers as one chain per cage and come back as the local pool's rows and picture."""
+    from test_proof_batch import SPHERE_AMONG_PINS
+
+    path = tmp_path / "pins.yaml"
+    path.write_text(SPHERE_AMONG_PINS)
+    _, local = Runner(load_config(path), tmp_path / "local", workers=2).run()
+    cluster = start_cluster(workers=1, nthreads=2)
+    out = tmp_path / "out"
+    process = run_verify(path, "--scheduler", cluster.address, "--out", out)
+    stdout, stderr = process.communicate(timeout=180)
+    assert process.returncode == 0, stderr
+    rows = read_rows(out / "queries.jsonl")
+    assert comparable(in_order(rows)) == comparable(in_order(local))
+    assert [r.separation for r in rows if r.verdict.value == "proven"] == [28.0, 33.0]
+    assert (out / "plots" / "pins-proof.png").read_bytes()[:4] == b"\x89PNG"

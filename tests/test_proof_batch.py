@@ -121,3 +121,23 @@ def test_no_committed_proof_lies_at_or_above_a_certified_escape(summary_file):
         for separation, verdict in cage["verdicts"].items():
             if verdict == "proven" and escape is not None:
                 assert float(separation) < escape, (cage["cage"], separation)
+
+
+def test_every_job_has_one_name_for_the_local_pool_and_the_cluster():
+    """A proof chain sent to a dask cluster is labelled like a query (its label once lacked the trial and failed)."""
+    from cageplan.cluster import job_label
+    from cageplan.jobs import ProofChainJob, jobs_for, proof_job_for
+
+    cage = load_config(yaml.safe_load(SPHERE_AMONG_PINS)).cages[0]
+    query, proof = jobs_for(cage, 28.0)[1], proof_job_for(cage, 28.0)
+    chain = ProofChainJob((proof, proof_job_for(cage, 33.0)))
+    assert [job.label for job in (query, proof, chain)] == [
+        "query pins s=28.0 trial=1",
+        "proof pins s=28.0",
+        "proofs pins s=28, 33",
+    ]
+    assert [job_label(job) for job in (query, proof, chain)] == [
+        "pins s=28.0 trial=1",
+        "proof pins s=28.0",
+        "proofs pins s=28, 33",
+    ]
