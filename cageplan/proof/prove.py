@@ -367,11 +367,11 @@ class ProofChain:
         return _prove(scene, self.settings, self.tolerances, self._trees, CHAIN_FRAME_GROWTH)
 
 
-def _reusable(memory, name, spheres, grid, centre, radius, axial) -> CellTree | None:
+def _reusable(memory, name, spheres, grid, centre, radius, axial, max_cells: int) -> CellTree | None:
     """The remembered tree of stage ``name`` if it can be reseated for this goal (see :class:`ProofChain`)."""
     if memory is None or name not in memory:
         return None
-    tree, kept_spheres, max_cells = memory[name]
+    tree, kept_spheres = memory[name]
     frame = tree.frame
     fits = np.linalg.norm(np.asarray(centre) - frame.centre) + radius * (1.0 + ROOT_MARGIN) <= frame.half
     same = (
@@ -461,7 +461,7 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
             stage_position, stage_rotation, goal = position, rotation, (center, radius)
         classifier = Classifier(used, stage_field)
         axial = stage_reduction is not None
-        tree = _reusable(memory, name, used, stage_grid, goal[0], goal[1], axial)
+        tree = _reusable(memory, name, used, stage_grid, goal[0], goal[1], axial, settings.max_cells)
         stage = None
         if tree is not None:
             kept = tree.reseat(classifier, stage_position, stage_rotation)
@@ -494,7 +494,7 @@ def _prove(scene, settings, tolerances, memory, growth: float) -> ProofResult:
             )
             stage = _attempt(tree, settings, finest, goal, stage_deadline, leak_check)
         if memory is not None:
-            memory[name] = (tree, used, settings.max_cells)
+            memory[name] = (tree, used)
         cells, passes = cells + tree.size, passes + len(stage.history)
         memory_bytes = max(memory_bytes, tree.memory_bytes)
         log.info("proof stage %s: %s, %d cells, %d floods", name, stage.outcome.value, tree.size, len(stage.history))
